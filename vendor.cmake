@@ -64,7 +64,8 @@ if(PEGNAV_MISSING)
 endif()
 
 # Third-party headers are system includes so that -Werror judges our code only.
-foreach(_t Eigen3::Eigen fmt::fmt range-v3::range-v3 yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+foreach(_t Eigen3::Eigen fmt::fmt range-v3::range-v3 yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
+           torch torch_cpu c10)
   if(TARGET ${_t})
     get_target_property(_inc ${_t} INTERFACE_INCLUDE_DIRECTORIES)
     if(_inc)

@@ -11,3 +11,10 @@ endforeach()
 # The rendering benchmark draws the hand-made scene of the viz tests.
 target_include_directories(pegnav_bench PRIVATE ${PROJECT_SOURCE_DIR}/modules/viz/test)
 pegnav_warnings(pegnav_bench)
+
+# The learned policy's suite links LibTorch, so it is its own executable.
+if(PEGNAV_WITH_TORCH)
+  add_executable(pegnav_learned_bench learned/learned_bench.cpp)
+  target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train benchmark::benchmark)
+  pegnav_warnings(pegnav_learned_bench)
+endif()

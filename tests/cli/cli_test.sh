@@ -54,7 +54,8 @@ expect 2 "malformed.yaml:3: malformed YAML" -- config --config "$tmp/malformed.y
 expect 2 "unknown_key.yaml:3: navigator.frontier_policy.goal_wieght: unknown key" -- config --config "$tmp/unknown_key.yaml"
 expect 2 "range.yaml:3: navigator.motion_controller.step: value 50 out of range" -- config --config "$tmp/range.yaml"
 expect 2 "type.yaml:3: navigator.motion_controller.step: expected number, got 'fast'" -- config --config "$tmp/type.yaml"
-expect 2 "unknown frontier_policy plugin 'oracle_typo'; available: nearest_to_goal, optimistic, oracle, random, utility" -- config --config "$tmp/unknown_plugin.yaml"
+expect 2 "unknown frontier_policy plugin 'oracle_typo'; available: " -- config --config "$tmp/unknown_plugin.yaml"
+expect 2 "nearest_to_goal, optimistic, oracle, random, utility" -- config --config "$tmp/unknown_plugin.yaml"
 expect 2 "cannot read the configuration file" -- config --config "$tmp/absent.yaml"
 expect 2 "command line (--set): navigator.frontier_policy.goal_weight: expected number" -- config --config "$tmp/base.yaml" --set frontier_policy.goal_weight=x
 expect 2 "navigator.fidelity: 'fast' is not one of" -- config --config "$tmp/base.yaml" --set fidelity=fast
@@ -99,6 +100,21 @@ expect 2 "not a directory" -- eval --config "$tmp/room.yaml" --maps "$tmp/nowher
 
 # A broken plugin directory is reported, never fatal.
 expect 0 "refused" -- --plugin-path "$(dirname "$pegnav")/../lib/pegnav/test_plugins" plugins
+
+# The learned policy and the trainer (builds with LibTorch only).
+if [ -x "$(dirname "$pegnav")/pegnav-train" ]; then
+  expect 2 "--config is required" -- train --out "$tmp/t"
+  expect 2 "nope.yaml" -- train --config "$tmp/nope.yaml" --out "$tmp/t"
+  printf 'extends: base.yaml\ntraining:\n  episodes: 2\n  bogus: 1\n' > "$tmp/train_bad.yaml"
+  expect 2 "train_bad.yaml:4" -- train --config "$tmp/train_bad.yaml" --out "$tmp/t"
+  expect 2 "no checkpoint.pt" -- train --config "$tmp/base.yaml" --out "$tmp/t2" --resume
+  printf 'extends: base.yaml\nnavigator:\n  frontier_policy: {plugin: learned}\n' > "$tmp/learned.yaml"
+  expect 0 "reached" -- run --config "$tmp/learned.yaml" --out "$tmp/l"
+  expect 2 "missing.pt' does not exist" -- run --config "$tmp/learned.yaml" --set frontier_policy.weights="$tmp/missing.pt" --out "$tmp/l"
+  printf 'garbage' > "$tmp/garbage.pt"
+  expect 2 "garbage.pt: cannot read the weights file" -- run --config "$tmp/learned.yaml" --set frontier_policy.weights="$tmp/garbage.pt" --out "$tmp/l"
+  expect 2 "is not one of: greedy, stochastic" -- run --config "$tmp/learned.yaml" --set frontier_policy.selection=best --out "$tmp/l"
+fi
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,5 +1,9 @@
 // `pegnav run` (one episode) and `pegnav eval` (many episodes, several configs side by side).
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <sstream>
 
 #include "commands.hpp"
@@ -136,7 +140,7 @@ struct EvalCli {
   std::vector<std::string> configs, set;
   std::string maps, difficulty, out;
   std::uint64_t seed = 0;
-  int episodes = 0, jobs = 0, limit = 0;
+  int episodes = 0, jobs = 0, limit = 0, offset = 0;
   bool trajectories = false;
 };
 
@@ -146,6 +150,7 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   o.overrides = c.set;
   o.maps_dir = c.maps;
   o.limit = c.limit;
+  o.offset = c.offset;
   o.difficulty = c.difficulty;
   o.episodes = c.episodes;
   o.seed = c.seed;
@@ -180,15 +185,28 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   return 0;
 }
 
-int check_train(const Common& common, const std::string& config) {
-  auto cfg = load_navigator_config(config, {});
-  if (!cfg) return fail(cfg.error());
-  const Registry reg = load_registry(common);
-  auto pipeline = compose(*cfg, reg, {.require_map_source = false});
-  if (!pipeline) return fail(pipeline.error());
-  fmt::print(stderr,
-             "pegnav: train: the configuration is valid, but this build has no trainer (it "
-             "comes with the learned policy)\n");
+/// `pegnav train ARGS` runs `pegnav-train ARGS` from the same folder: the trainer links
+/// LibTorch, which `pegnav` itself does not load.
+int run_trainer(const std::vector<std::string>& args) {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const auto trainer = exe.parent_path() / "pegnav-train";
+  if (ec || !std::filesystem::exists(trainer)) {
+    fmt::print(stderr,
+               "pegnav: error: train: this build has no trainer ({} is missing); configure with "
+               "-DPEGNAV_WITH_TORCH=ON (needs: apt-get install libtorch-dev)\n",
+               trainer.string());
+    return 2;
+  }
+  std::vector<std::string> storage{trainer.string()};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  ::execv(trainer.c_str(), argv.data());
+  fmt::print(stderr, "pegnav: error: train: cannot run {}: {}\n", trainer.string(),
+             std::strerror(errno));
   return 2;
 }
 
@@ -221,7 +239,12 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
                                            "identical tasks; write episodes.csv and summaries");
     cmd->add_option("--config,-c", o->configs, "navigator YAML file (repeatable)")->required();
     auto* maps = cmd->add_option("--maps", o->maps, "every image in this folder");
-    cmd->add_option("--limit", o->limit, "with --maps: only the first N maps (natural order)")
+    cmd->add_option("--offset", o->offset,
+                    "with --maps: skip the first N maps (natural order), e.g. a held-back split")
+        ->check(CLI::NonNegativeNumber)
+        ->needs(maps);
+    cmd->add_option("--limit", o->limit,
+                    "with --maps: only the first N maps (natural order, after --offset)")
         ->check(CLI::PositiveNumber)
         ->needs(maps);
     auto* diff = cmd->add_option("--difficulty", o->difficulty, "generated map level")
@@ -242,23 +265,16 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
     });
   }
   {
-    auto config = std::make_shared<std::string>();
-    auto* cmd = app.add_subcommand("train", "train the learned frontier policy");
-    struct TrainOpts {
-      std::string out, maps;
-      int episodes = 0;
-      bool resume = false;
-      std::uint64_t seed = 0;
-    };
-    auto o = std::make_shared<TrainOpts>();
-    cmd->add_option("--config,-c", *config, "training YAML file")->required();
-    cmd->add_option("--out", o->out, "run directory (checkpoints, curves)")->required();
-    cmd->add_option("--episodes", o->episodes, "training episodes")->check(CLI::PositiveNumber);
-    cmd->add_option("--maps", o->maps, "training maps folder")->check(CLI::ExistingDirectory);
-    cmd->add_flag("--resume", o->resume, "continue the run in --out");
-    cmd->add_option("--seed", o->seed, "training seed");
-    cmd->callback([&common, &action, config] {
-      action = [&common, config] { return check_train(common, *config); };
+    auto* cmd = app.add_subcommand(
+        "train", "train the learned frontier policy (discrete SAC); `pegnav train --help` "
+                 "lists its options: --config C --out DIR [--episodes N] [--maps DIR] "
+                 "[--resume] [--seed S]");
+    // Everything after `train` goes to pegnav-train, --help included.
+    cmd->prefix_command();
+    cmd->set_help_flag();
+    cmd->callback([&action, cmd] {
+      auto args = cmd->remaining();
+      action = [args] { return run_trainer(args); };
     });
   }
 }

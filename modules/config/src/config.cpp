@@ -138,7 +138,8 @@ Result<void> apply_override(Node& root, const std::string& text) {
     return make_error(Errc::invalid_input,
                       "--set '" + text + "': expected key.path=value, e.g. frontier_policy.greedy=true");
   std::string key = text.substr(0, eq);
-  if (key.rfind("navigator.", 0) != 0) key = "navigator." + key;
+  if (key.rfind("navigator.", 0) != 0 && key.rfind("training.", 0) != 0)
+    key = "navigator." + key;
   Node* cur = &root;
   std::string_view rest(key);
   while (true) {
@@ -198,8 +199,9 @@ Result<NavigatorConfig> build(Node root, const std::string& label,
   for (const auto& o : overrides)
     if (auto r = apply_override(root, o); !r) return std::move(r).error();
   for (const auto& [k, v] : root.entries)
-    if (k != "navigator")
-      return bad(v.file, v.line, "unknown top-level key '" + k + "' (expected: navigator, extends)");
+    if (k != "navigator" && k != "training")
+      return bad(v.file, v.line,
+                 "unknown top-level key '" + k + "' (expected: navigator, training, extends)");
   const Node* nav = root.find("navigator");
   if (!nav) return bad(label, 0, "missing the 'navigator:' block");
 
@@ -232,6 +234,19 @@ Result<NavigatorConfig> build(Node root, const std::string& label,
       return bad(v.file, v.line,
                  "navigator." + k + ": unknown block (expected: roadmap, map_source, "
                                     "graph_extractor, frontier_policy, motion_controller)");
+  }
+  if (const Node* tr = root.find("training")) {
+    auto b = to_block(*tr, "training", false);
+    if (!b) return std::move(b).error();
+    for (const auto& [sk, sv] : tr->entries)
+      if (sv.kind == Node::Kind::map)
+        return bad(sv.file, sv.line, "training." + sk + ": expected a scalar value");
+    cfg.training = std::move(*b);
+  }
+  if (cfg.training.path.empty()) {
+    cfg.training.path = "training";
+    cfg.training.file = nav->file;
+    cfg.training.line = 0;
   }
   if (cfg.roadmap.path.empty()) {
     cfg.roadmap.path = "navigator.roadmap";
@@ -300,7 +315,13 @@ std::string to_yaml(const NavigatorConfig& cfg) {
     for (const auto& [k, v] : b.values) out << YAML::Key << k << YAML::Value << v.text;
     out << YAML::EndMap;
   }
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap;
+  if (!cfg.training.values.empty()) {
+    out << YAML::Key << "training" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : cfg.training.values) out << YAML::Key << k << YAML::Value << v.text;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 

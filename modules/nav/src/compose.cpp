@@ -39,8 +39,9 @@ Result<Pipeline> compose(const NavigatorConfig& cfg, const Registry& reg,
     return std::move(r).error();
   if (auto r = make(cfg, reg, p.graph_extractor, p.graph_extractor_info, true); !r)
     return std::move(r).error();
-  if (auto r = make(cfg, reg, p.frontier_policy, p.frontier_policy_info, true); !r)
-    return std::move(r).error();
+  if (options.create_frontier_policy)
+    if (auto r = make(cfg, reg, p.frontier_policy, p.frontier_policy_info, true); !r)
+      return std::move(r).error();
   if (auto r = make(cfg, reg, p.motion_controller, p.motion_controller_info, true); !r)
     return std::move(r).error();
 

@@ -102,6 +102,7 @@ class Episode {
 
   std::uint64_t decisions_ = 0;
   double decision_ms_ = 0.0;
+  double travelled_ = 0.0;  // path length so far (NavState::travelled)
   double map_nodes_ = 0.0;
   std::uint64_t extractions_ = 0;  // decisions that asked the policy (not the goal rule)
 };
@@ -193,6 +194,7 @@ bool Episode::decide() {
     waypoint_ = goal_;
   } else {
     NavState state = builder_.nav_state(belief_, pose_, goal_);
+    state.travelled = travelled_;
     auto input = p_.graph_extractor->extract(state);
     if (!input) throw std::runtime_error("graph extractor: " + input.error().message);
     if (auto v = validate(*input); !v) throw std::runtime_error(v.error().message);
@@ -422,6 +424,7 @@ EpisodeResult Episode::run(EpisodeRecording* rec) {
           need_decision = true;
         } else {
           r.path_length_m += moved;
+          travelled_ += moved;
         }
       }
       pose_ = next;

@@ -36,6 +36,13 @@ Result<std::vector<EvalTask>> eval_tasks(const EvalOptions& o) {
     });
     if (files.empty())
       return make_error(Errc::invalid_input, o.maps_dir.string() + ": no .png or .pgm map in it");
+    if (o.offset > 0) {
+      if (static_cast<std::size_t>(o.offset) >= files.size())
+        return make_error(Errc::invalid_input,
+                          fmt::format("--offset {} skips all {} maps of {}", o.offset,
+                                      files.size(), o.maps_dir.string()));
+      files.erase(files.begin(), files.begin() + o.offset);
+    }
     if (o.limit > 0 && files.size() > static_cast<std::size_t>(o.limit))
       files.resize(static_cast<std::size_t>(o.limit));
     for (std::size_t i = 0; i < files.size(); ++i)

@@ -47,9 +47,9 @@ TEST_CASE("composition errors name file, line and key", "[nav][compose]") {
     CHECK(exit_code(p.error().code) == 2);
     CHECK_THAT(p.error().message, Catch::Contains(what));
   };
-  expect({"frontier_policy.plugin=utilty"},
-         "unknown frontier_policy plugin 'utilty'; available: nearest_to_goal, optimistic, "
-         "oracle, random, utility");
+  // (`learned` is listed too in builds with LibTorch)
+  expect({"frontier_policy.plugin=utilty"}, "unknown frontier_policy plugin 'utilty'; available: ");
+  expect({"frontier_policy.plugin=utilty"}, "nearest_to_goal, optimistic, oracle, random, utility");
   expect({"motion_controller.step=0"}, "navigator.motion_controller.step: value 0 out of range");
   expect({"fidelity=fast"}, "navigator.fidelity: 'fast' is not one of: kinematic, waypoint");
   expect({"speed=3"}, "navigator.speed: unknown key 'speed'");

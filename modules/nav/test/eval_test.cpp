@@ -149,3 +149,23 @@ TEST_CASE("limit keeps the first maps in natural order", "[nav][eval]") {
   o.limit = 0;
   CHECK(eval_tasks(o)->size() == 3);
 }
+
+TEST_CASE("offset skips the first maps, then limit applies", "[nav][eval]") {
+  Dir dir;
+  for (const char* f : {"img_10.png", "img_2.png", "img_1.png", "img_3.png"}) dir.write(f, "x");
+  EvalOptions o;
+  o.maps_dir = dir.path;
+  o.offset = 1;
+  o.limit = 2;
+  auto t = eval_tasks(o);
+  REQUIRE(t);
+  REQUIRE(t->size() == 2);
+  CHECK(fs::path((*t)[0].map).filename() == "img_2.png");
+  CHECK(fs::path((*t)[1].map).filename() == "img_3.png");
+  o.limit = 0;
+  CHECK(eval_tasks(o)->size() == 3);
+  o.offset = 4;
+  auto none = eval_tasks(o);
+  REQUIRE_FALSE(none);
+  CHECK_THAT(none.error().message, Catch::Contains("--offset 4 skips all 4 maps"));
+}

@@ -9,6 +9,7 @@
 ///     graph_extractor:   {plugin: path_extended}
 ///     frontier_policy:   {plugin: utility}
 ///     motion_controller: {plugin: roadmap_astar, replan_steps: 10}
+///   training: {episodes: 3000}          # optional, read by `pegnav train` only
 ///
 /// Every value keeps its file and line, so errors found later (unknown key, bad type, value
 /// out of range, unknown plugin) can name them.
@@ -33,13 +34,14 @@ struct NavigatorConfig {
   ParamBlock graph_extractor;
   ParamBlock frontier_policy;
   ParamBlock motion_controller;
+  ParamBlock training;  ///< top-level `training:` (pegnav train only; scalar keys)
 
   const ParamBlock& block(PluginKind kind) const;
   ParamBlock& block(PluginKind kind);
 };
 
 /// Reads `file` (following `extends:`) and applies `overrides`, each `key.path=value` relative
-/// to `navigator:` (a leading `navigator.` is accepted), e.g. `frontier_policy.greedy=true`.
+/// to `navigator:` (a leading `navigator.` is accepted; `training.` keys address the training block), e.g. `frontier_policy.greedy=true`.
 Result<NavigatorConfig> load_navigator_config(const std::filesystem::path& file,
                                               const std::vector<std::string>& overrides = {});
 

@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "pegnav/core/result.hpp"
 
@@ -102,12 +104,26 @@ class PluginInterface {
   PluginInterface& operator=(const PluginInterface&) = default;
 };
 
-/// Runs `f` and turns any exception into an `Errc::internal` error, so that no exception
-/// crosses a runtime (or dlopen) boundary.
+/// An `Error` thrown by a constructor that cannot report through a `Result` (e.g. a policy
+/// whose weights file is missing); `guarded` returns it unchanged, code and message.
+class ErrorException : public std::runtime_error {
+ public:
+  explicit ErrorException(Error error)
+      : std::runtime_error(error.message), error_(std::move(error)) {}
+  const Error& error() const noexcept { return error_; }
+
+ private:
+  Error error_;
+};
+
+/// Runs `f` and turns any exception into an `Errc::internal` error (an `ErrorException` into
+/// its own error), so that no exception crosses a runtime (or dlopen) boundary.
 template <class F>
 auto guarded(F&& f) noexcept -> decltype(f()) {
   try {
     return f();
+  } catch (const ErrorException& e) {
+    return e.error();
   } catch (const std::exception& e) {
     return make_error(Errc::internal, std::string("exception: ") + e.what());
   } catch (...) {

@@ -55,6 +55,8 @@ struct NavState {
   double observation_radius = 0.0;
   /// Number of decisions taken so far in the episode.
   std::uint64_t decision = 0;
+  /// Path length the robot has driven so far in the episode (odometry, metres).
+  double travelled = 0.0;
 };
 
 PEGNAV_ABI_NAMESPACE_END

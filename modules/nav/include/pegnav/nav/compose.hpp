@@ -90,6 +90,9 @@ struct Pipeline {
 struct ComposeOptions {
   /// The map source may come from the command line (`--map F`) instead of the config.
   bool require_map_source = true;
+  /// false: leave `Pipeline::frontier_policy` empty; the caller installs its own (the trainer
+  /// runs the policy being learned in-process).
+  bool create_frontier_policy = true;
 };
 
 Result<Pipeline> compose(const NavigatorConfig& config, const Registry& registry,

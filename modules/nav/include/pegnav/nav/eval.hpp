@@ -16,7 +16,8 @@ struct EvalOptions {
   std::vector<std::filesystem::path> configs;
   std::vector<std::string> overrides;  ///< --set, applied to every config
   std::filesystem::path maps_dir;      ///< --maps: every image in the folder
-  int limit = 0;                       ///< --limit: only the first N maps (0: all)
+  int offset = 0;                      ///< --offset: skip the first N maps (natural order)
+  int limit = 0;                       ///< --limit: only the first N maps after the offset (0: all)
   std::string difficulty;              ///< --difficulty (generated maps)
   int episodes = 0;                    ///< --episodes (generated maps)
   std::uint64_t seed = 0;              ///< episode i uses seed + i

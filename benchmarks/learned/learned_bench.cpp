@@ -1,0 +1,80 @@
+// The learned policy's costs (LibTorch; a separate executable so that pegnav_bench does not
+// load torch): one greedy decision at policy-graph sizes 20 / 100 / 500, and one SAC update
+// (batch 64) at typical graph sizes. Threads: LibTorch intra-op threads.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "learned/learned_policy.hpp"
+#include "learned/network.hpp"
+#include "pegnav/train/replay.hpp"
+#include "pegnav/train/sac.hpp"
+
+namespace {
+
+using namespace pegnav;
+
+/// A path-extended-like graph: `n` nodes, a path of 3/4 of them (robot first), the rest
+/// frontiers hanging off random path nodes.
+std::shared_ptr<PolicyInput> graph(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  auto in = std::make_shared<PolicyInput>();
+  const int path = std::max(1, 3 * n / 4);
+  in->features = FeatureMatrix(n, feature::count);
+  for (int i = 0; i < n; ++i) {
+    for (int f = 0; f < feature::count; ++f) in->features(i, f) = u(rng);
+    in->positions.push_back({static_cast<double>(i), 0.0});
+    in->vertices.push_back(static_cast<RoadmapVertex>(i));
+  }
+  for (int i = 1; i < path; ++i) in->edges.push_back({i - 1, i});
+  std::uniform_int_distribution<int> at(0, path - 1);
+  for (int k = path; k < n; ++k) {
+    in->edges.push_back({at(rng), k});
+    in->action_indices.push_back(k);
+  }
+  in->robot_index = 0;
+  return in;
+}
+
+void BM_learned_decision(benchmark::State& st) {
+  policies::tune_allocator_for_torch();
+  torch::set_num_threads(static_cast<int>(st.range(1)));
+  torch::manual_seed(0);
+  learned::Actor actor{learned::NetworkConfig{}};
+  actor->eval();
+  const auto g = graph(static_cast<int>(st.range(0)), 1);
+  const PolicyInput* gs[] = {g.get()};
+  for (auto _ : st) {
+    c10::InferenceMode guard;
+    const auto batch = learned::make_batch(gs, actor->config.hops, actor->config.features);
+    benchmark::DoNotOptimize(actor->forward(batch).argmax().item<std::int64_t>());
+  }
+  st.counters["nodes"] = static_cast<double>(st.range(0));
+}
+BENCHMARK(BM_learned_decision)
+    ->Args({20, 1})->Args({100, 1})->Args({500, 1})->Args({100, 2})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_sac_update(benchmark::State& st) {
+  policies::tune_allocator_for_torch();
+  train::set_torch_threads(static_cast<int>(st.range(1)));
+  train::SacAgent agent(learned::NetworkConfig{}, train::SacParams{}, 0);
+  train::ReplayBuffer replay(2048);
+  std::mt19937_64 rng(2);
+  std::uniform_int_distribution<int> size(static_cast<int>(st.range(0)) / 2,
+                                          3 * static_cast<int>(st.range(0)) / 2);
+  for (int i = 0; i < 512; ++i) {
+    auto s = graph(size(rng), rng()), n = graph(size(rng), rng());
+    replay.push({s, 0, -0.1, n, i % 20 == 0});
+  }
+  for (auto _ : st) benchmark::DoNotOptimize(agent.update(replay.sample(64, rng)));
+  st.counters["updates/s"] = benchmark::Counter(static_cast<double>(st.iterations()),
+                                                benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_sac_update)->Args({60, 1})->Args({60, 2})->Args({150, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,22 @@
+# The trainer (discrete SAC on navigator rollouts) and the pegnav-train executable behind
+# `pegnav train`. LibTorch comes in through pegnav_learned (policies/learned).
+if(NOT PEGNAV_WITH_TORCH)
+  return()
+endif()
+
+pegnav_add_module(train
+  SOURCES src/sac.cpp src/trainer.cpp
+  PUBLIC_DEPS pegnav::nav pegnav_learned
+  PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt)
+
+add_executable(pegnav-train src/main.cpp)
+target_link_libraries(pegnav-train PRIVATE pegnav::train CLI11::CLI11)
+pegnav_warnings(pegnav-train)
+install(TARGETS pegnav-train RUNTIME DESTINATION bin)
+
+pegnav_add_tests(train_tests
+  SOURCES test/sac_test.cpp test/trainer_test.cpp
+  DEPS pegnav::train pegnav::mapgen)
+if(TARGET train_tests)
+  target_compile_definitions(train_tests PRIVATE PEGNAV_PLUGIN_DIR="${PEGNAV_PLUGIN_DIR}")
+endif()

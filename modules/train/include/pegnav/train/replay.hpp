@@ -1,0 +1,40 @@
+#pragma once
+/// A fixed-capacity ring buffer of transitions with uniform sampling.
+
+#include <random>
+#include <vector>
+
+#include "pegnav/train/sac.hpp"
+
+namespace pegnav::train {
+
+class ReplayBuffer {
+ public:
+  explicit ReplayBuffer(std::size_t capacity) : capacity_(capacity) { data_.reserve(capacity); }
+
+  void push(Transition t) {
+    if (data_.size() < capacity_) {
+      data_.push_back(std::move(t));
+    } else {
+      data_[next_] = std::move(t);
+      next_ = (next_ + 1) % capacity_;
+    }
+  }
+  std::size_t size() const noexcept { return data_.size(); }
+  std::size_t capacity() const noexcept { return capacity_; }
+
+  /// `n` transitions drawn uniformly with replacement (the buffer must not be empty).
+  std::vector<const Transition*> sample(std::size_t n, std::mt19937_64& rng) const {
+    std::uniform_int_distribution<std::size_t> pick(0, data_.size() - 1);
+    std::vector<const Transition*> out(n);
+    for (auto& t : out) t = &data_[pick(rng)];
+    return out;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::size_t next_ = 0;
+  std::vector<Transition> data_;
+};
+
+}  // namespace pegnav::train

@@ -1,0 +1,151 @@
+#pragma once
+/// `pegnav train`: discrete SAC on rollouts of the navigator (usually in the fast `waypoint`
+/// fidelity) in parallel threads, periodic greedy evaluation on a held-back split,
+/// checkpoints that `--resume` continues, and training curves (CSV + PNG).
+///
+/// Reward of a decision (paper, section V-A): R = R_g + R_p with R_g = r_arrival when the goal
+/// is reached while the decision is executed, R_p = w_path * (metres driven meanwhile), w < 0.
+/// No other shaping.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "learned/config.hpp"
+#include "pegnav/core/params.hpp"
+#include "pegnav/plugin/registry.hpp"
+#include "pegnav/train/sac.hpp"
+
+namespace pegnav::train {
+
+/// The `training:` block of a training config (flat keys).
+struct TrainParams {
+  // Schedule.
+  std::int64_t episodes = 3000;        ///< total training episodes (--episodes overrides)
+  std::int64_t threads = 2;            ///< parallel rollout threads
+  std::int64_t torch_threads = 2;      ///< LibTorch threads for the updates
+  std::int64_t batch_size = 64;
+  std::int64_t replay_capacity = 100000;
+  std::int64_t warmup_transitions = 1000;  ///< no update before the buffer holds this many
+  double updates_per_transition = 0.5;
+  std::int64_t eval_every = 200;       ///< episodes between held-back evaluations (0: never)
+  std::int64_t eval_episodes = 20;     ///< held-back episodes per evaluation
+  std::int64_t checkpoint_every = 100; ///< episodes between checkpoints
+  // Data.
+  std::string maps;                    ///< training maps folder (--maps overrides; empty: generator)
+  std::int64_t holdout = 500;          ///< last N maps of the folder are never trained on
+  // Reward.
+  double r_arrival = 10.0;
+  double w_path = -0.05;
+  // SAC.
+  double gamma = 0.99, tau = 0.005, lr_actor = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
+  double initial_alpha = 0.05, target_entropy_ratio = 0.3;
+  // Network.
+  std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
+               frontier_layers = 1, hops = 7;
+
+  static auto fields() {
+    using P = TrainParams;
+    return std::tuple{
+        param("episodes", &P::episodes, "training episodes").in(1, 1e9),
+        param("threads", &P::threads, "parallel rollout threads").in(1, 256),
+        param("torch_threads", &P::torch_threads, "LibTorch threads for updates").in(1, 256),
+        param("batch_size", &P::batch_size, "transitions per update").in(1, 4096),
+        param("replay_capacity", &P::replay_capacity, "replay buffer size").in(16, 1e8),
+        param("warmup_transitions", &P::warmup_transitions, "transitions before updates start")
+            .in(1, 1e8),
+        param("updates_per_transition", &P::updates_per_transition,
+              "gradient updates per collected transition")
+            .in(0.0, 100.0),
+        param("eval_every", &P::eval_every, "episodes between held-back evaluations (0: never)")
+            .in(0, 1e9),
+        param("eval_episodes", &P::eval_episodes, "episodes per held-back evaluation")
+            .in(1, 100000),
+        param("checkpoint_every", &P::checkpoint_every, "episodes between checkpoints")
+            .in(1, 1e9),
+        param("maps", &P::maps, "training maps folder (empty: the config's map source)"),
+        param("holdout", &P::holdout,
+              "the last N maps (natural order) are held back: the first half for the periodic "
+              "evaluation, the second half never used")
+            .in(0, 1e9),
+        param("r_arrival", &P::r_arrival, "reward for reaching the goal").in(0.0, 1e6),
+        param("w_path", &P::w_path, "reward per metre driven (negative)").in(-1e3, 0.0),
+        param("gamma", &P::gamma, "discount per decision").in(0.0, 1.0),
+        param("tau", &P::tau, "target critic averaging rate").in(0.0, 1.0),
+        param("lr_actor", &P::lr_actor, "actor learning rate").in(0.0, 1.0),
+        param("lr_critic", &P::lr_critic, "critic learning rate").in(0.0, 1.0),
+        param("lr_alpha", &P::lr_alpha, "temperature learning rate").in(0.0, 1.0),
+        param("initial_alpha", &P::initial_alpha, "initial entropy temperature").in(1e-6, 100.0),
+        param("target_entropy_ratio", &P::target_entropy_ratio,
+              "target entropy = ratio * log(number of actions)")
+            .in(0.0, 1.0),
+        param("embedding", &P::embedding, "node embedding width").in(4, 1024),
+        param("heads", &P::heads, "attention heads").in(1, 64),
+        param("gat_layers", &P::gat_layers, "GAT layers").in(0, 16),
+        param("encoder_layers", &P::encoder_layers, "node encoder layers").in(0, 16),
+        param("frontier_layers", &P::frontier_layers, "frontier encoder layers").in(0, 16),
+        param("hops", &P::hops, "node encoder receptive field (edges)").in(1, 64)};
+  }
+  Result<void> validate() const { return network().validate(); }
+  learned::NetworkConfig network() const {
+    learned::NetworkConfig c;
+    c.embedding = embedding;
+    c.heads = heads;
+    c.gat_layers = gat_layers;
+    c.encoder_layers = encoder_layers;
+    c.frontier_layers = frontier_layers;
+    c.hops = hops;
+    return c;
+  }
+  SacParams sac() const {
+    return SacParams{gamma, tau, lr_actor, lr_critic, lr_alpha, initial_alpha,
+                     target_entropy_ratio};
+  }
+};
+
+struct TrainOptions {
+  std::filesystem::path config;
+  std::filesystem::path out;
+  std::int64_t episodes = 0;      ///< 0: the config's
+  std::filesystem::path maps;     ///< empty: the config's
+  bool resume = false;
+  std::uint64_t seed = 0;
+  std::vector<std::string> overrides;  ///< --set
+  bool progress = true;
+};
+
+struct TrainSummary {
+  Progress progress;
+  double best_eval_spl = -1.0;
+  std::filesystem::path model;  ///< out/model.pt
+};
+
+/// Runs (or resumes) a training run. Errors name the file or key at fault.
+Result<TrainSummary> run_training(const TrainOptions& options, const Registry& registry);
+
+/// The files of a run directory.
+namespace run_files {
+inline constexpr const char* checkpoint = "checkpoint.pt";
+inline constexpr const char* model = "model.pt";       ///< latest actor (deployable)
+inline constexpr const char* best = "best.pt";         ///< best held-back SPL (deployable)
+inline constexpr const char* curves_csv = "curves.csv";
+inline constexpr const char* curves_png = "curves.png";
+inline constexpr const char* eval_csv = "eval.csv";
+inline constexpr const char* config = "config.yaml";
+}  // namespace run_files
+
+/// The columns of curves.csv (one row per training episode).
+inline constexpr const char* curves_csv_header =
+    "episode,seed,map,reward,steps,decisions,success,path_length_m,spl,alpha,updates,wall_s";
+/// The columns of eval.csv (one row per held-back evaluation).
+inline constexpr const char* eval_csv_header = "episode,updates,episodes,sr,spl,reward,steps";
+
+/// Mean ± std over runs (seeds) of episode reward and steps, in windows of `window` episodes:
+/// reads each run's curves.csv, writes DIR/curves.csv (episode,reward_mean,reward_std,
+/// steps_mean,steps_std,success_mean,runs) and DIR/curves.png.
+Result<void> write_curves(const std::vector<std::filesystem::path>& runs,
+                          const std::filesystem::path& out, std::int64_t window = 50);
+
+}  // namespace pegnav::train

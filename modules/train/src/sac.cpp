@@ -1,0 +1,283 @@
+#include "pegnav/train/sac.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "learned/network.hpp"
+
+namespace pegnav::train {
+
+using learned::Actor;
+using learned::Critic;
+using learned::GraphBatch;
+
+void set_torch_threads(int n) { torch::set_num_threads(std::max(1, n)); }
+
+struct SacAgent::Impl {
+  learned::NetworkConfig config;
+  SacParams params;
+  Actor actor{nullptr};
+  Critic q1{nullptr}, q2{nullptr}, t1{nullptr}, t2{nullptr};
+  torch::Tensor log_alpha;
+  std::unique_ptr<torch::optim::Adam> actor_opt, critic_opt, alpha_opt;
+
+  Impl(const learned::NetworkConfig& c, const SacParams& p, std::uint64_t seed)
+      : config(c), params(p) {
+    torch::manual_seed(seed);
+    actor = Actor(c);
+    q1 = Critic(c);
+    q2 = Critic(c);
+    t1 = Critic(c);
+    t2 = Critic(c);
+    learned::soft_update(*t1, *q1, 1.0);
+    learned::soft_update(*t2, *q2, 1.0);
+    for (auto& t : {t1, t2})
+      for (auto& param : t->parameters()) param.set_requires_grad(false);
+    log_alpha = torch::full({1}, std::log(p.initial_alpha), torch::requires_grad());
+    actor_opt = std::make_unique<torch::optim::Adam>(actor->parameters(),
+                                                     torch::optim::AdamOptions(p.lr_actor));
+    auto critic_params = q1->parameters();
+    for (auto& x : q2->parameters()) critic_params.push_back(x);
+    critic_opt = std::make_unique<torch::optim::Adam>(critic_params,
+                                                      torch::optim::AdamOptions(p.lr_critic));
+    alpha_opt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha},
+                                                     torch::optim::AdamOptions(p.lr_alpha));
+  }
+
+  GraphBatch batch_of(std::span<const PolicyInput* const> graphs) const {
+    return learned::make_batch(graphs, config.hops, config.features);
+  }
+};
+
+SacAgent::SacAgent(const learned::NetworkConfig& network, const SacParams& params,
+                   std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(network, params, seed)) {}
+SacAgent::SacAgent(SacAgent&&) noexcept = default;
+SacAgent& SacAgent::operator=(SacAgent&&) noexcept = default;
+SacAgent::~SacAgent() = default;
+
+namespace {
+std::vector<double> pick(const torch::Tensor& row, const PolicyInput& s) {
+  const auto acc = row.accessor<float, 1>();
+  std::vector<double> out;
+  out.reserve(s.action_indices.size());
+  for (const auto a : s.action_indices) out.push_back(acc[a]);
+  return out;
+}
+}  // namespace
+
+std::vector<double> SacAgent::probabilities(const PolicyInput& state) const {
+  c10::InferenceMode guard;
+  const PolicyInput* g[] = {&state};
+  return pick(torch::softmax(impl_->actor->forward(impl_->batch_of(g)), -1)[0], state);
+}
+
+std::vector<double> SacAgent::q_values(const PolicyInput& state) const {
+  c10::InferenceMode guard;
+  const PolicyInput* g[] = {&state};
+  const auto b = impl_->batch_of(g);
+  return pick(torch::min(impl_->q1->forward(b), impl_->q2->forward(b))[0], state);
+}
+
+namespace {
+
+/// One chunk of a batch: graphs of similar sizes padded together.
+struct Chunk {
+  GraphBatch s, n;
+  torch::Tensor r, nd, a;
+  double weight = 0.0;  ///< share of the batch
+};
+
+}  // namespace
+
+UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
+  Impl& m = *impl_;
+  // Sort by graph size and cut into chunks of at most `chunk` transitions, so that a large
+  // graph pads only its neighbours in size (attention costs N^2 per graph).
+  std::vector<const Transition*> batch(batch_in.begin(), batch_in.end());
+  std::sort(batch.begin(), batch.end(), [](const Transition* x, const Transition* y) {
+    return std::max(x->state->node_count(), x->next ? x->next->node_count() : 0) <
+           std::max(y->state->node_count(), y->next ? y->next->node_count() : 0);
+  });
+  constexpr std::size_t chunk = 16;
+  std::vector<Chunk> chunks;
+  for (std::size_t lo = 0; lo < batch.size(); lo += chunk) {
+    const std::size_t hi = std::min(batch.size(), lo + chunk);
+    std::vector<const PolicyInput*> states, nexts;
+    std::vector<float> reward, not_done;
+    std::vector<std::int64_t> action;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const Transition* t = batch[i];
+      states.push_back(t->state.get());
+      nexts.push_back(t->done || !t->next ? t->state.get() : t->next.get());
+      reward.push_back(static_cast<float>(t->reward));
+      not_done.push_back(t->done ? 0.0f : 1.0f);
+    }
+    Chunk c;
+    c.s = m.batch_of(states);
+    c.n = m.batch_of(nexts);
+    const auto B = static_cast<std::int64_t>(hi - lo);
+    for (std::size_t i = lo; i < hi; ++i) action.push_back(c.s.action_nodes[i - lo][batch[i]->action]);
+    c.r = torch::from_blob(reward.data(), {B}, torch::kFloat32).clone();
+    c.nd = torch::from_blob(not_done.data(), {B}, torch::kFloat32).clone();
+    c.a = torch::from_blob(action.data(), {B, 1}, torch::kInt64).clone();
+    c.weight = static_cast<double>(B) / static_cast<double>(batch.size());
+    chunks.push_back(std::move(c));
+  }
+  const double alpha = m.log_alpha.exp().item<double>();
+  UpdateStats st;
+
+  // Critics: y = r + gamma (1 - done) sum_a' pi(a'|s') [min Q'(s', a') - alpha log pi(a'|s')].
+  std::vector<torch::Tensor> q_min(chunks.size());
+  m.critic_opt->zero_grad();
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    const Chunk& c = chunks[k];
+    torch::Tensor y;
+    {
+      torch::NoGradGuard ng;
+      const auto logp_n = learned::masked_log_softmax(m.actor(c.n), c.n.action_mask);
+      const auto p_n = logp_n.exp() * c.n.action_mask.to(torch::kFloat32);
+      const auto q_n = torch::min(m.t1(c.n), m.t2(c.n));
+      y = c.r + m.params.gamma * c.nd * (p_n * (q_n - alpha * logp_n)).sum(-1);
+    }
+    const auto q1_all = m.q1(c.s), q2_all = m.q2(c.s);
+    const auto q1 = q1_all.gather(1, c.a).squeeze(1), q2 = q2_all.gather(1, c.a).squeeze(1);
+    const auto loss = (torch::mse_loss(q1, y) + torch::mse_loss(q2, y)) * c.weight;
+    loss.backward();
+    q_min[k] = torch::min(q1_all, q2_all).detach();
+    st.critic_loss += loss.item<double>();
+    st.q_mean += q1.mean().item<double>() * c.weight;
+  }
+  torch::nn::utils::clip_grad_norm_(m.critic_opt->param_groups()[0].params(),
+                                    m.params.max_grad_norm);
+  m.critic_opt->step();
+
+  // Actor: minimise sum_a pi(a|s) [alpha log pi(a|s) - min Q(s, a)]; temperature: keep each
+  // state's entropy near ratio * log |A(s)|.
+  m.actor_opt->zero_grad();
+  torch::Tensor alpha_term = torch::zeros({1});
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    const Chunk& c = chunks[k];
+    const auto mask = c.s.action_mask.to(torch::kFloat32);
+    const auto logp = learned::masked_log_softmax(m.actor(c.s), c.s.action_mask);
+    const auto p = logp.exp() * mask;
+    const auto loss = (p * (alpha * logp - q_min[k])).sum(-1).mean() * c.weight;
+    loss.backward();
+    st.actor_loss += loss.item<double>();
+    const auto entropy = -(p * logp).sum(-1).detach();
+    const auto target = m.params.target_entropy_ratio * mask.sum(-1).log();
+    alpha_term = alpha_term + (entropy - target).mean() * c.weight;
+    st.entropy += entropy.mean().item<double>() * c.weight;
+  }
+  torch::nn::utils::clip_grad_norm_(m.actor->parameters(), m.params.max_grad_norm);
+  m.actor_opt->step();
+  m.alpha_opt->zero_grad();
+  (m.log_alpha * alpha_term.detach()).sum().backward();
+  m.alpha_opt->step();
+
+  learned::soft_update(*m.t1, *m.q1, m.params.tau);
+  learned::soft_update(*m.t2, *m.q2, m.params.tau);
+  st.alpha = m.log_alpha.exp().item<double>();
+  return st;
+}
+
+double SacAgent::alpha() const { return impl_->log_alpha.exp().item<double>(); }
+const learned::NetworkConfig& SacAgent::network() const { return impl_->config; }
+
+namespace {
+constexpr const char* checkpoint_tag = "pegnav-sac-checkpoint-v1";
+}
+
+Result<void> SacAgent::save_checkpoint(const std::string& file, const Progress& progress) const {
+  const Impl& m = *impl_;
+  const std::string tmp = file + ".tmp";
+  try {
+    torch::serialize::OutputArchive ar;
+    learned::write_config(ar, m.config);
+    ar.write("checkpoint", c10::IValue(std::string(checkpoint_tag)));
+    learned::write_module(ar, "actor", *m.actor);
+    learned::write_module(ar, "q1", *m.q1);
+    learned::write_module(ar, "q2", *m.q2);
+    learned::write_module(ar, "t1", *m.t1);
+    learned::write_module(ar, "t2", *m.t2);
+    ar.write("log_alpha", m.log_alpha.detach());
+    ar.write("progress", torch::tensor({progress.episodes, progress.updates,
+                                        progress.transitions},
+                                       torch::kInt64));
+    ar.write("wall_s", torch::tensor({progress.wall_s}, torch::kDouble));
+    for (auto [name, opt] : {std::pair{"opt_actor", m.actor_opt.get()},
+                             std::pair{"opt_critic", m.critic_opt.get()},
+                             std::pair{"opt_alpha", m.alpha_opt.get()}}) {
+      torch::serialize::OutputArchive sub;
+      opt->save(sub);
+      ar.write(name, sub);
+    }
+    ar.save_to(tmp);
+    std::filesystem::rename(tmp, file);
+    return ok();
+  } catch (const std::exception& e) {
+    return make_error(Errc::io, file + ": cannot write the checkpoint: " + e.what());
+  }
+}
+
+Result<Progress> SacAgent::load_checkpoint(const std::string& file) {
+  Impl& m = *impl_;
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(file);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return make_error(Errc::invalid_input, file + ": cannot read the checkpoint: " +
+                                               what.substr(0, what.find('\n')));
+  }
+  try {
+    c10::IValue tag;
+    if (!ar.try_read("checkpoint", tag) || !tag.isString() || tag.toStringRef() != checkpoint_tag)
+      return make_error(Errc::invalid_input, file + ": not a pegnav training checkpoint");
+    auto config = learned::read_config(ar, file);
+    if (!config) return std::move(config).error();
+    if (!(*config == m.config))
+      return make_error(Errc::invalid_input,
+                        file + ": the checkpoint was made with other network sizes than the "
+                               "training config (embedding " +
+                            std::to_string(config->embedding) + " vs " +
+                            std::to_string(m.config.embedding) + ", ...)");
+    for (auto [name, mod] : {std::pair<const char*, torch::nn::Module*>{"actor", m.actor.get()},
+                             {"q1", m.q1.get()}, {"q2", m.q2.get()}, {"t1", m.t1.get()},
+                             {"t2", m.t2.get()}})
+      if (auto r = learned::read_module(ar, name, *mod, file); !r) return std::move(r).error();
+    torch::Tensor la, prog, wall;
+    if (!ar.try_read("log_alpha", la) || !ar.try_read("progress", prog) ||
+        !ar.try_read("wall_s", wall) || prog.numel() != 3)
+      return make_error(Errc::invalid_input, file + ": the checkpoint misses its counters");
+    {
+      torch::NoGradGuard ng;
+      m.log_alpha.copy_(la);
+    }
+    for (auto [name, opt] : {std::pair{"opt_actor", m.actor_opt.get()},
+                             std::pair{"opt_critic", m.critic_opt.get()},
+                             std::pair{"opt_alpha", m.alpha_opt.get()}}) {
+      torch::serialize::InputArchive sub;
+      ar.read(name, sub);
+      opt->load(sub);
+    }
+    const auto v = prog.accessor<std::int64_t, 1>();
+    return Progress{v[0], v[1], v[2], wall.item<double>()};
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return make_error(Errc::invalid_input,
+                      file + ": corrupt checkpoint: " + what.substr(0, what.find('\n')));
+  }
+}
+
+Result<void> SacAgent::export_actor(const std::string& file) const {
+  const std::string tmp = file + ".tmp";
+  if (auto r = learned::save_actor(impl_->actor, tmp); !r) return r;
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) return make_error(Errc::io, file + ": " + ec.message());
+  return ok();
+}
+
+}  // namespace pegnav::train

@@ -1,0 +1,538 @@
+#include "pegnav/train/trainer.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "learned/learned_policy.hpp"
+#include "pegnav/config/config.hpp"
+#include "pegnav/nav/compose.hpp"
+#include "pegnav/nav/episode.hpp"
+#include "pegnav/nav/eval.hpp"
+#include "pegnav/train/replay.hpp"
+#include "pegnav/viz/plot.hpp"
+
+namespace pegnav::train {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+/// The policy being trained, run in-process by the navigator: asks the agent for its
+/// distribution, samples (or takes the argmax when evaluating) and logs every decision.
+class LearnerPolicy {
+ public:
+  using concept_tag = frontier_policy_tag;
+  struct Params {
+    static auto fields() { return std::tuple{}; }
+  };
+  struct Decision {
+    std::shared_ptr<const PolicyInput> state;
+    std::size_t action = 0;
+    double travelled = 0.0;
+  };
+
+  explicit LearnerPolicy(const Params&) {}
+  LearnerPolicy(const SacAgent* agent, bool greedy, std::vector<Decision>* log)
+      : agent_(agent), greedy_(greedy), log_(log) {}
+
+  Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
+    const auto p = agent_->probabilities(in);
+    std::size_t a = 0;
+    if (greedy_) {
+      a = static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+    } else {
+      std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
+      a = pick(rng_);
+    }
+    log_->push_back({std::make_shared<const PolicyInput>(in), a,
+                     ctx.state ? ctx.state->travelled : 0.0});
+    return a;
+  }
+  void reset(std::uint64_t seed) { rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL); }
+
+ private:
+  const SacAgent* agent_ = nullptr;
+  bool greedy_ = false;
+  std::vector<Decision>* log_ = nullptr;
+  std::mt19937_64 rng_;
+};
+static_assert(FrontierPolicy<LearnerPolicy>);
+
+struct Task {
+  std::string map;       ///< as reported
+  std::string map_path;  ///< empty: generated
+  std::uint64_t seed = 0;
+};
+
+struct Rollout {
+  EpisodeResult result;
+  std::vector<Transition> transitions;
+  double reward = 0.0;
+};
+
+/// Rewards of an episode's decisions (see trainer.hpp). A decision's execution lasts until the
+/// next decision (or the end); the last one collects r_arrival on success. When the episode did
+/// not reach the goal, the last decision has no successor to bootstrap from and is dropped.
+Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision>& log,
+                       const TrainParams& tp) {
+  Rollout out;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const bool last = i + 1 == log.size();
+    const double until = last ? result.path_length_m : log[i + 1].travelled;
+    double r = tp.w_path * std::max(0.0, until - log[i].travelled);
+    if (last && result.success) r += tp.r_arrival;
+    out.reward += r;
+    if (last && !result.success) break;
+    Transition t;
+    t.state = log[i].state;
+    t.action = log[i].action;
+    t.reward = r;
+    t.done = last && result.success;
+    if (!last) t.next = log[i + 1].state;
+    out.transitions.push_back(std::move(t));
+  }
+  if (log.empty() && result.success) out.reward = tp.r_arrival + tp.w_path * result.path_length_m;
+  out.result = std::move(result);
+  return out;
+}
+
+/// One navigator per thread, with the learner installed as its frontier policy.
+struct Worker {
+  Pipeline pipeline;
+  std::vector<LearnerPolicy::Decision> log;
+  LearnerPolicy* policy = nullptr;
+
+  static Result<Worker> make(const NavigatorConfig& cfg, const Registry& reg) {
+    ComposeOptions co;
+    co.create_frontier_policy = false;
+    auto p = compose(cfg, reg, co);
+    if (!p) return std::move(p).error();
+    Worker w;
+    w.pipeline = std::move(*p);
+    return w;
+  }
+
+  Result<Rollout> run(const SacAgent& agent, const Task& task, bool greedy,
+                      const TrainParams& tp) {
+    log.clear();
+    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(LearnerPolicy(&agent, greedy, &log));
+    pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
+        adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
+    pipeline.frontier_policy_info.name = "learned (training)";
+    pipeline.frontier_policy_info.kind = PluginKind::frontier_policy;
+    pipeline.frontier_policy_info.capabilities = capability::learned;
+    EpisodeRequest req;
+    req.seed = task.seed;
+    req.map_path = task.map_path;
+    auto scenario = pipeline.map_source->load(req);
+    if (!scenario) return std::move(scenario).error();
+    EpisodeResult r = run_episode(pipeline, *scenario, task.seed);
+    r.map = task.map;
+    r.seed = task.seed;
+    if (r.status == EpisodeStatus::error)
+      return make_error(Errc::failed, task.map + ": episode error: " + r.reason);
+    return to_transitions(std::move(r), log, tp);
+  }
+};
+
+/// Runs `tasks` on the workers in parallel; results in task order.
+Result<std::vector<Rollout>> run_parallel(std::vector<Worker>& workers, const SacAgent& agent,
+                                          const std::vector<Task>& tasks, bool greedy,
+                                          const TrainParams& tp) {
+  std::vector<std::optional<Rollout>> out(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::optional<Error> error;
+  auto body = [&](Worker& w) {
+    for (std::size_t i; (i = next.fetch_add(1)) < tasks.size();) {
+      auto r = w.run(agent, tasks[i], greedy, tp);
+      if (!r) {
+        std::lock_guard lock(m);
+        if (!error) error = r.error();
+        return;
+      }
+      out[i] = std::move(*r);
+    }
+  };
+  std::vector<std::thread> threads;
+  const std::size_t n = std::min(workers.size(), tasks.size());
+  for (std::size_t k = 1; k < n; ++k) threads.emplace_back(body, std::ref(workers[k]));
+  if (n > 0) body(workers[0]);
+  for (auto& t : threads) t.join();
+  if (error) return *error;
+  std::vector<Rollout> res;
+  for (auto& o : out) res.push_back(std::move(*o));
+  return res;
+}
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a * 0x9e3779b97f4a7c15ULL + b + 0x632be59bd9b4e019ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+class Bar {
+ public:
+  Bar(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
+  void show(std::int64_t done, std::int64_t total, double reward, double success, double alpha,
+            std::int64_t updates, double eps_per_s, bool force) {
+    if (!enabled_) return;
+    if (!tty_ && !force) return;
+    const int width = 24;
+    const auto filled = static_cast<int>(width * done / std::max<std::int64_t>(total, 1));
+    std::fprintf(stderr,
+                 "%s[%s%s] %lld/%lld episodes  reward %.2f  success %.2f  alpha %.3f  "
+                 "updates %lld  %.1f ep/s%s",
+                 tty_ ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
+                 static_cast<long long>(done), static_cast<long long>(total), reward, success,
+                 alpha, static_cast<long long>(updates), eps_per_s, tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void end() {
+    if (enabled_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_, tty_;
+};
+
+struct CurveRow {
+  std::int64_t episode = 0;
+  double reward = 0.0, steps = 0.0, success = 0.0;
+};
+
+Result<std::vector<CurveRow>> read_curves(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return make_error(Errc::io, file.string() + ": cannot be read");
+  std::string line;
+  std::getline(in, line);
+  if (line != curves_csv_header)
+    return make_error(Errc::invalid_input, file.string() + ": not a curves.csv (header differs)");
+  std::vector<CurveRow> rows;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() != 12)
+      return make_error(Errc::invalid_input,
+                        fmt::format("{}:{}: expected 12 columns, found {}", file.string(), n,
+                                    f.size()));
+    try {
+      rows.push_back({std::stoll(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[6])});
+    } catch (const std::exception&) {
+      return make_error(Errc::invalid_input, fmt::format("{}:{}: not a number", file.string(), n));
+    }
+  }
+  return rows;
+}
+
+/// Truncates a CSV to its header plus the rows whose first column is <= `last` (a resumed run
+/// drops what was logged after its checkpoint).
+void truncate_csv(const fs::path& file, std::int64_t last, const char* header) {
+  std::ifstream in(file);
+  std::vector<std::string> keep{header};
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    try {
+      if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= last)
+        keep.push_back(line);
+    } catch (const std::exception&) {
+    }
+  }
+  in.close();
+  std::ofstream out(file, std::ios::trunc);
+  for (const auto& k : keep) out << k << "\n";
+}
+
+}  // namespace
+
+Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out,
+                          std::int64_t window) {
+  if (runs.empty()) return make_error(Errc::invalid_input, "no run directory given");
+  if (window < 1) return make_error(Errc::invalid_input, "curves window must be >= 1");
+  // Per run: windowed means; then mean ± std over runs per window.
+  std::vector<std::map<std::int64_t, std::array<double, 3>>> per_run;
+  for (const auto& run : runs) {
+    auto rows = read_curves(run / run_files::curves_csv);
+    if (!rows) return std::move(rows).error();
+    std::map<std::int64_t, std::array<double, 4>> acc;
+    for (const auto& r : *rows) {
+      auto& a = acc[(r.episode - 1) / window];
+      a[0] += r.reward;
+      a[1] += r.steps;
+      a[2] += r.success;
+      a[3] += 1;
+    }
+    std::map<std::int64_t, std::array<double, 3>> means;
+    for (const auto& [w, a] : acc) means[w] = {a[0] / a[3], a[1] / a[3], a[2] / a[3]};
+    per_run.push_back(std::move(means));
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  std::ofstream csv(out / run_files::curves_csv);
+  if (!csv) return make_error(Errc::io, (out / run_files::curves_csv).string() + ": cannot be written");
+  csv << "episode,reward_mean,reward_std,steps_mean,steps_std,success_mean,runs\n";
+  viz::Series reward{fmt::format("{} run{}", runs.size(), runs.size() > 1 ? "s" : ""), {}, {}, {}};
+  viz::Series steps = reward;
+  for (const auto& [w, unused] : per_run.front()) {
+    std::vector<std::array<double, 3>> vals;
+    for (const auto& r : per_run)
+      if (auto it = r.find(w); it != r.end()) vals.push_back(it->second);
+    const double n = static_cast<double>(vals.size());
+    std::array<double, 3> mean{}, var{};
+    for (const auto& v : vals)
+      for (int k = 0; k < 3; ++k) mean[static_cast<std::size_t>(k)] += v[static_cast<std::size_t>(k)] / n;
+    for (const auto& v : vals)
+      for (std::size_t k = 0; k < 3; ++k) var[k] += (v[k] - mean[k]) * (v[k] - mean[k]) / n;
+    const double episode = static_cast<double>((w + 1) * window);
+    csv << fmt::format("{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{}\n", (w + 1) * window, mean[0],
+                       std::sqrt(var[0]), mean[1], std::sqrt(var[1]), mean[2], vals.size());
+    reward.x.push_back(episode);
+    reward.mean.push_back(mean[0]);
+    reward.std.push_back(std::sqrt(var[0]));
+    steps.x.push_back(episode);
+    steps.mean.push_back(mean[1]);
+    steps.std.push_back(std::sqrt(var[1]));
+  }
+  const std::string band = runs.size() > 1 ? "mean ± std over runs" : "window mean";
+  return viz::write_plot_png(
+      {viz::Panel{"Episode reward (" + band + ")", "episodes", "reward", {reward}},
+       viz::Panel{"Steps per episode (" + band + ")", "episodes", "steps", {steps}}},
+      out / run_files::curves_png);
+}
+
+Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registry) {
+  policies::tune_allocator_for_torch();
+  auto cfg = load_navigator_config(o.config, o.overrides);
+  if (!cfg) return std::move(cfg).error();
+  auto tp_r = parse_params<TrainParams>(cfg->training);
+  if (!tp_r) return std::move(tp_r).error();
+  TrainParams tp = *tp_r;
+  if (o.episodes > 0) tp.episodes = o.episodes;
+  const fs::path maps = !o.maps.empty() ? o.maps : fs::path(tp.maps);
+
+  // Tasks: maps (training split / held-back validation split) or generated seeds.
+  std::vector<Task> train_tasks, val_tasks;
+  if (!maps.empty()) {
+    EvalOptions eo;
+    eo.maps_dir = maps;
+    auto files = eval_tasks(eo);
+    if (!files) return std::move(files).error();
+    const auto n = static_cast<std::int64_t>(files->size());
+    if (n - tp.holdout < 1)
+      return make_error(Errc::invalid_input,
+                        fmt::format("{}: {} maps, but training.holdout holds back {}: nothing "
+                                    "left to train on",
+                                    maps.string(), n, tp.holdout));
+    const std::int64_t val_end = n - tp.holdout + (tp.holdout + 1) / 2;
+    for (std::int64_t i = 0; i < n; ++i) {
+      const auto& f = (*files)[static_cast<std::size_t>(i)];
+      Task t{f.map, f.map_path, 0};
+      if (i < n - tp.holdout)
+        train_tasks.push_back(t);
+      else if (i < val_end)
+        val_tasks.push_back(t);
+    }
+    auto& ms = cfg->map_source;
+    if (ms.plugin != "dungeon_png") ms.values.clear();
+    ms.plugin = "dungeon_png";
+  } else if (cfg->map_source.plugin.empty()) {
+    return make_error(Errc::invalid_input,
+                      o.config.string() + ": no training maps (give --maps DIR, training.maps, "
+                                          "or a navigator.map_source)");
+  }
+  if (val_tasks.empty())  // generated: a fixed validation set of seeds no training episode uses
+    for (std::int64_t i = 0; i < tp.eval_episodes; ++i)
+      val_tasks.push_back({fmt::format("validation:{}", i), "",
+                           (1ULL << 62) + static_cast<std::uint64_t>(i)});
+  if (static_cast<std::int64_t>(val_tasks.size()) > tp.eval_episodes)
+    val_tasks.resize(static_cast<std::size_t>(tp.eval_episodes));
+
+  // Run directory.
+  std::error_code ec;
+  const fs::path ckpt = o.out / run_files::checkpoint;
+  if (o.resume && !fs::exists(ckpt))
+    return make_error(Errc::invalid_input,
+                      (o.out).string() + ": --resume, but there is no " +
+                          std::string(run_files::checkpoint) + " to continue from");
+  if (!o.resume && fs::exists(ckpt))
+    return make_error(Errc::invalid_input,
+                      o.out.string() + ": already holds a training run (use --resume to continue "
+                                       "it, or another --out)");
+  fs::create_directories(o.out, ec);
+  if (ec) return make_error(Errc::io, o.out.string() + ": " + ec.message());
+
+  std::vector<Worker> workers;
+  for (std::int64_t i = 0; i < tp.threads; ++i) {
+    auto w = Worker::make(*cfg, registry);
+    if (!w) return std::move(w).error();
+    workers.push_back(std::move(*w));
+  }
+
+  set_torch_threads(static_cast<int>(tp.torch_threads));
+  SacAgent agent(tp.network(), tp.sac(), o.seed);
+  Progress prog;
+  if (o.resume) {
+    auto p = agent.load_checkpoint(ckpt.string());
+    if (!p) return std::move(p).error();
+    prog = *p;
+    truncate_csv(o.out / run_files::curves_csv, prog.episodes, curves_csv_header);
+    truncate_csv(o.out / run_files::eval_csv, prog.episodes, eval_csv_header);
+  } else {
+    std::ofstream(o.out / run_files::curves_csv) << curves_csv_header << "\n";
+    std::ofstream(o.out / run_files::eval_csv) << eval_csv_header << "\n";
+  }
+  {
+    std::ofstream c(o.out / run_files::config);
+    c << "# Resolved training configuration of this run (pegnav train)\n" << to_yaml(*cfg);
+    c << "# effective training parameters\n# episodes: " << tp.episodes << "\n";
+  }
+  double best_spl = -1.0;
+  {
+    std::ifstream ev(o.out / run_files::eval_csv);
+    std::string line;
+    std::getline(ev, line);
+    while (std::getline(ev, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      if (f.size() == 7) best_spl = std::max(best_spl, std::stod(f[4]));
+    }
+  }
+
+  ReplayBuffer replay(static_cast<std::size_t>(tp.replay_capacity));
+  std::mt19937_64 rng(mix(o.seed, static_cast<std::uint64_t>(prog.episodes)));
+  Bar bar(o.progress);
+  std::ofstream curves(o.out / run_files::curves_csv, std::ios::app);
+  std::ofstream evals(o.out / run_files::eval_csv, std::ios::app);
+  const auto t0 = Clock::now();
+  const double wall0 = prog.wall_s;
+  double update_credit = 0.0;
+  double recent_reward = 0.0, recent_success = 0.0;
+  UpdateStats last_stats;
+
+  auto checkpoint = [&]() -> Result<void> {
+    prog.wall_s = wall0 + std::chrono::duration<double>(Clock::now() - t0).count();
+    curves.flush();
+    evals.flush();
+    if (auto r = agent.save_checkpoint(ckpt.string(), prog); !r) return r;
+    if (auto r = agent.export_actor((o.out / run_files::model).string()); !r) return r;
+    if (prog.episodes >= 1) {
+      auto r = write_curves({o.out}, o.out / "plot", std::max<std::int64_t>(1, prog.episodes / 60));
+      if (r) {
+        fs::rename(o.out / "plot" / run_files::curves_png, o.out / run_files::curves_png, ec);
+        fs::remove_all(o.out / "plot", ec);
+      }
+    }
+    return ok();
+  };
+
+  auto evaluate = [&]() -> Result<void> {
+    auto res = run_parallel(workers, agent, val_tasks, true, tp);
+    if (!res) return std::move(res).error();
+    double sr = 0, spl_sum = 0, rew = 0, steps = 0;
+    for (const auto& r : *res) {
+      sr += r.result.success ? 1 : 0;
+      spl_sum += r.result.spl;
+      rew += r.reward;
+      steps += static_cast<double>(r.result.steps);
+    }
+    const double n = static_cast<double>(res->size());
+    evals << fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{:.1f}\n", prog.episodes, prog.updates,
+                         res->size(), sr / n, spl_sum / n, rew / n, steps / n);
+    evals.flush();
+    if (spl_sum / n > best_spl) {
+      best_spl = spl_sum / n;
+      if (auto r = agent.export_actor((o.out / run_files::best).string()); !r) return r;
+    }
+    if (o.progress)
+      std::fprintf(stderr, "%sheld-back evaluation after %lld episodes: SR %.3f  SPL %.3f\n",
+                   isatty(fileno(stderr)) ? "\n" : "", static_cast<long long>(prog.episodes),
+                   sr / n, spl_sum / n);
+    return ok();
+  };
+
+  while (prog.episodes < tp.episodes) {
+    // Collect one episode per thread.
+    std::vector<Task> batch;
+    const auto k = std::min<std::int64_t>(tp.threads, tp.episodes - prog.episodes);
+    for (std::int64_t i = 0; i < k; ++i) {
+      const std::uint64_t seed = mix(o.seed, static_cast<std::uint64_t>(prog.episodes + i));
+      if (!train_tasks.empty()) {
+        Task t = train_tasks[seed % train_tasks.size()];
+        t.seed = seed;
+        batch.push_back(t);
+      } else {
+        batch.push_back({fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)});
+      }
+    }
+    auto rollouts = run_parallel(workers, agent, batch, false, tp);
+    if (!rollouts) return std::move(rollouts).error();
+    for (auto& r : *rollouts) {
+      ++prog.episodes;
+      for (auto& t : r.transitions) {
+        replay.push(std::move(t));
+        ++prog.transitions;
+        update_credit += tp.updates_per_transition;
+      }
+      recent_reward = prog.episodes == 1 ? r.reward : 0.95 * recent_reward + 0.05 * r.reward;
+      recent_success = prog.episodes == 1 ? (r.result.success ? 1.0 : 0.0)
+                                          : 0.95 * recent_success + 0.05 * r.result.success;
+      curves << fmt::format(
+          "{},{},{},{:.4f},{},{},{},{:.3f},{:.4f},{:.5f},{},{:.1f}\n", prog.episodes,
+          r.result.seed, r.result.map, r.reward, r.result.steps, r.result.decisions,
+          r.result.success ? 1 : 0, r.result.path_length_m, r.result.spl, agent.alpha(),
+          prog.updates,
+          wall0 + std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    curves.flush();
+    // Updates.
+    if (static_cast<std::int64_t>(replay.size()) >= tp.warmup_transitions) {
+      for (; update_credit >= 1.0; update_credit -= 1.0) {
+        const auto b = replay.sample(static_cast<std::size_t>(tp.batch_size), rng);
+        last_stats = agent.update(b);
+        ++prog.updates;
+      }
+    } else {
+      update_credit = 0.0;
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    const bool ck = prog.episodes % tp.checkpoint_every < k || prog.episodes >= tp.episodes;
+    bar.show(prog.episodes, tp.episodes, recent_reward, recent_success, agent.alpha(),
+             prog.updates, static_cast<double>(prog.episodes) / std::max(elapsed, 1e-9), ck);
+    if (tp.eval_every > 0 && prog.episodes % tp.eval_every < k)
+      if (auto r = evaluate(); !r) return std::move(r).error();
+    if (ck)
+      if (auto r = checkpoint(); !r) return std::move(r).error();
+  }
+  bar.end();
+  if (auto r = checkpoint(); !r) return std::move(r).error();
+  TrainSummary s;
+  s.progress = prog;
+  s.best_eval_spl = best_spl;
+  s.model = o.out / run_files::model;
+  return s;
+}
+
+}  // namespace pegnav::train

@@ -1,0 +1,154 @@
+// pegnav train end to end on generated maps: a short run writes its files, --resume continues
+// it, and bad runs are refused with messages naming the cause.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "built_plugins.hpp"
+#include "learned/network.hpp"
+#include "pegnav/train/trainer.hpp"
+
+using namespace pegnav;
+using namespace pegnav::train;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Dir {
+  fs::path path;
+  explicit Dir(const std::string& name)
+      : path(fs::temp_directory_path() /
+             ("pegnav_train_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+};
+
+fs::path write_config(const fs::path& dir, const std::string& training) {
+  const fs::path f = dir / "train.yaml";
+  std::ofstream(f) << "navigator:\n"
+                      "  fidelity: waypoint\n"
+                      "  max_steps: 600\n"
+                      "  map_source: {plugin: dungeon_generator, difficulty: easy}\n"
+                      "  graph_extractor: {plugin: path_extended}\n"
+                      "  motion_controller: {plugin: waypoint}\n"
+                      "training:\n"
+                      "  threads: 2\n  torch_threads: 1\n  batch_size: 8\n"
+                      "  warmup_transitions: 4\n  updates_per_transition: 0.5\n"
+                      "  eval_every: 4\n  eval_episodes: 2\n  checkpoint_every: 2\n"
+                      "  embedding: 16\n  heads: 2\n  encoder_layers: 1\n"
+                   << training;
+  return f;
+}
+
+std::size_t rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
+  return n - 1;  // header
+}
+
+}  // namespace
+
+TEST_CASE("train: a short run writes checkpoints, model, curves; --resume continues",
+          "[train][trainer]") {
+  Dir d("run");
+  TrainOptions o;
+  o.config = write_config(d.path, "");
+  o.out = d.path / "run";
+  o.episodes = 6;
+  o.seed = 3;
+  o.progress = false;
+  auto r = run_training(o, testing::built_plugins());
+  REQUIRE(r.ok());
+  CHECK(r->progress.episodes == 6);
+  CHECK(r->progress.transitions > 0);
+  CHECK(r->progress.updates > 0);
+  for (const char* f : {run_files::checkpoint, run_files::model, run_files::best,
+                        run_files::curves_csv, run_files::curves_png, run_files::eval_csv,
+                        run_files::config})
+    CHECK(fs::exists(o.out / f));
+  CHECK(rows(o.out / run_files::curves_csv) == 6);
+  CHECK(rows(o.out / run_files::eval_csv) == 1);
+  {
+    std::ifstream in(o.out / run_files::curves_csv);
+    std::string header;
+    std::getline(in, header);
+    CHECK(header == curves_csv_header);
+  }
+  // The exported model is what the learned plugin reads.
+  auto actor = learned::load_actor((o.out / run_files::model).string());
+  REQUIRE(actor.ok());
+  CHECK((*actor)->config.embedding == 16);
+
+  SECTION("resume continues the same run") {
+    TrainOptions again = o;
+    again.resume = true;
+    again.episodes = 8;
+    auto r2 = run_training(again, testing::built_plugins());
+    REQUIRE(r2.ok());
+    CHECK(r2->progress.episodes == 8);
+    CHECK(r2->progress.updates > r->progress.updates);
+    CHECK(rows(o.out / run_files::curves_csv) == 8);
+    CHECK(rows(o.out / run_files::eval_csv) == 2);
+  }
+  SECTION("a second run into the same folder is refused") {
+    auto r2 = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r2.ok());
+    CHECK_THAT(r2.error().message, Catch::Contains("already holds a training run"));
+  }
+  SECTION("resume with other network sizes is refused") {
+    TrainOptions again = o;
+    again.resume = true;
+    again.overrides = {"training.embedding=32"};
+    auto r2 = run_training(again, testing::built_plugins());
+    REQUIRE_FALSE(r2.ok());
+    CHECK_THAT(r2.error().message, Catch::Contains("checkpoint.pt") &&
+                                       Catch::Contains("other network sizes"));
+  }
+  SECTION("mean +- std curves over runs") {
+    REQUIRE(write_curves({o.out, o.out}, d.path / "curves", 2).ok());
+    CHECK(rows(d.path / "curves" / run_files::curves_csv) == 3);
+    CHECK(fs::exists(d.path / "curves" / run_files::curves_png));
+  }
+}
+
+TEST_CASE("train: bad runs are refused", "[train][trainer]") {
+  Dir d("bad");
+  TrainOptions o;
+  o.out = d.path / "run";
+  o.progress = false;
+  SECTION("resume without a checkpoint") {
+    o.config = write_config(d.path, "");
+    o.resume = true;
+    auto r = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("no checkpoint.pt"));
+  }
+  SECTION("unknown training key names file and line") {
+    o.config = write_config(d.path, "  bogus: 1\n");
+    auto r = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("train.yaml:") && Catch::Contains("bogus"));
+  }
+  SECTION("embedding not a multiple of heads") {
+    o.config = write_config(d.path, "");
+    o.overrides = {"training.heads=3"};
+    auto r = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("multiple of heads"));
+  }
+  SECTION("holdout larger than the maps folder") {
+    fs::create_directories(d.path / "maps");
+    std::ofstream(d.path / "maps" / "1.png") << "x";
+    o.config = write_config(d.path, "");
+    o.maps = d.path / "maps";
+    auto r = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("nothing left to train on"));
+  }
+}

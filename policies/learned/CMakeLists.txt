@@ -1,0 +1,31 @@
+# The learned frontier policy: the graph network (LibTorch), the plugin and the shipped model.
+# Built only with PEGNAV_WITH_TORCH; the trainer (modules/train) links pegnav_learned too.
+if(NOT PEGNAV_WITH_TORCH)
+  return()
+endif()
+
+add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp)
+target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pegnav_learned PUBLIC pegnav::core torch PRIVATE ${CMAKE_DL_LIBS})
+pegnav_warnings(pegnav_learned)
+
+pegnav_add_plugin(SOURCES plugin.cpp DEPS pegnav_learned)
+
+# The shipped model sits next to the plugin folder: lib/pegnav/models/learned.pt.
+set(_model ${CMAKE_CURRENT_SOURCE_DIR}/model/learned.pt)
+set(_model_out ${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt)
+if(EXISTS ${_model})
+  add_custom_command(OUTPUT ${_model_out}
+    COMMAND ${CMAKE_COMMAND} -E copy ${_model} ${_model_out}
+    DEPENDS ${_model} COMMENT "Shipped model -> lib/pegnav/models/learned.pt")
+  add_custom_target(pegnav_learned_model ALL DEPENDS ${_model_out})
+  add_dependencies(${PEGNAV_LAST_PLUGIN} pegnav_learned_model)
+  install(FILES ${_model} DESTINATION lib/pegnav/models)
+else()
+  message(WARNING "policies/learned/model/learned.pt is missing: the learned plugin has no "
+                  "default weights (train one with pegnav train)")
+endif()
+
+pegnav_add_tests(learned_tests
+  SOURCES test/network_test.cpp test/learned_policy_test.cpp
+  DEPS pegnav_learned)

@@ -1,0 +1,49 @@
+#pragma once
+/// The learned policy's network sizes (torch-free, so that configs can be parsed and checked
+/// without LibTorch).
+
+#include <cstdint>
+#include <string>
+#include <tuple>
+
+#include "pegnav/core/params.hpp"
+#include "pegnav/core/policy_input.hpp"
+
+namespace pegnav::learned {
+
+/// Network sizes. Stored in every weights file, so a file rebuilds the network it was made by.
+struct NetworkConfig {
+  std::int64_t embedding = 64;       ///< node embedding width
+  std::int64_t heads = 4;            ///< attention heads (embedding % heads == 0)
+  std::int64_t gat_layers = 1;       ///< GAT layers on the 1-hop edges
+  std::int64_t encoder_layers = 2;   ///< node encoder layers (k-hop masked attention)
+  std::int64_t frontier_layers = 1;  ///< frontier encoder layers (self-attention among actions)
+  std::int64_t hops = 7;             ///< receptive field of the node encoder (edges)
+  std::int64_t features = feature::count;  ///< input feature columns used
+
+  static auto fields() {
+    using C = NetworkConfig;
+    return std::tuple{
+        param("embedding", &C::embedding, "node embedding width").in(4, 1024),
+        param("heads", &C::heads, "attention heads (divides embedding)").in(1, 64),
+        param("gat_layers", &C::gat_layers, "graph-attention layers on 1-hop edges").in(0, 16),
+        param("encoder_layers", &C::encoder_layers,
+              "node encoder layers (attention within `hops` edges)")
+            .in(0, 16),
+        param("frontier_layers", &C::frontier_layers,
+              "frontier encoder layers (self-attention among the action nodes)")
+            .in(0, 16),
+        param("hops", &C::hops, "receptive field of the node encoder (edges)").in(1, 64),
+        param("features", &C::features, "input feature columns used").in(1, 64)};
+  }
+  Result<void> validate() const {
+    if (embedding % heads != 0)
+      return make_error(Errc::invalid_input,
+                        "embedding (" + std::to_string(embedding) +
+                            ") must be a multiple of heads (" + std::to_string(heads) + ")");
+    return ok();
+  }
+  bool operator==(const NetworkConfig&) const = default;
+};
+
+}  // namespace pegnav::learned

@@ -1,0 +1,69 @@
+#pragma once
+/// The learned frontier policy (paper, section V): the graph-attention actor trained by
+/// `pegnav train`, run on the policy graph. Greedy (argmax) or stochastic (sampled from the
+/// actor's distribution, seeded by the episode seed) selection. The weights file describes the
+/// network it was made by; missing, corrupt or shape-mismatched files are refused at creation.
+///
+/// This header does not include torch (the network lives behind a pointer).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/params.hpp"
+
+namespace pegnav::policies {
+
+class LearnedPolicy {
+ public:
+  using concept_tag = frontier_policy_tag;
+  static constexpr std::uint64_t capabilities = capability::learned | capability::needs_frontiers;
+
+  struct Params {
+    /// Weights file; empty: the model shipped with pegnav (lib/pegnav/models/learned.pt next
+    /// to the plugin folder).
+    std::string weights;
+    std::string selection = "greedy";
+    std::int64_t threads = 1;
+    static auto fields() {
+      return std::tuple{
+          param("weights", &Params::weights,
+                "weights file written by pegnav train (empty: the shipped model)"),
+          param("selection", &Params::selection,
+                "greedy: the most probable frontier; stochastic: sample the actor's distribution")
+              .one_of({"greedy", "stochastic"}),
+          param("threads", &Params::threads, "LibTorch intra-op threads for inference")
+              .in(1, 64)};
+    }
+  };
+
+  /// Loads the weights; throws ErrorException (invalid_input) naming the file and the reason.
+  explicit LearnedPolicy(const Params& params);
+  LearnedPolicy(LearnedPolicy&&) noexcept;
+  LearnedPolicy& operator=(LearnedPolicy&&) noexcept;
+  ~LearnedPolicy();
+
+  Result<std::size_t> select(const PolicyInput& input, const PolicyContext& context);
+  void reset(std::uint64_t seed);
+
+  /// The actor's probabilities over `input.action_indices` (for tests and tools).
+  std::vector<double> probabilities(const PolicyInput& input) const;
+  /// The weights file in use.
+  const std::string& weights_file() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The shipped model's path for a plugin at `plugin_file` (lib/pegnav/plugins/x.so ->
+/// lib/pegnav/models/learned.pt).
+std::string shipped_weights_path(const std::string& plugin_file);
+
+/// Tunes glibc so that LibTorch's large temporary buffers are reused instead of returned to
+/// the OS and mapped again on every call (the VM pays heavily for fresh pages). Idempotent.
+void tune_allocator_for_torch();
+
+}  // namespace pegnav::policies

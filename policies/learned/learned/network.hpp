@@ -1,0 +1,134 @@
+#pragma once
+/// The paper's graph policy network (section V-A, Fig. 2) in LibTorch: neighbouring
+/// aggregation (GAT layers on 1-hop edges, then a node encoder of multi-head attention layers
+/// restricted to each node's k-hop neighbourhood), frontier aggregation (self-attention among
+/// the action nodes) and action evaluation (a pointer from the robot node to every action
+/// node). The actor returns one logit per action node; the critic the same trunk with one Q
+/// value per action node. Graphs of different sizes are batched with padding and masks.
+///
+/// This header includes torch: only the learned plugin, the trainer and their tests use it.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "learned/config.hpp"
+#include "pegnav/core/policy_input.hpp"
+
+namespace pegnav::learned {
+
+/// A padded batch of policy graphs. N is the largest graph of the batch.
+struct GraphBatch {
+  torch::Tensor x;            ///< [B, N, F] node features (0 on padding)
+  torch::Tensor node_mask;    ///< [B, N] bool, real nodes
+  torch::Tensor adjacency;    ///< [B, N, N] bool, 1-hop edges and self loops
+  torch::Tensor reach;        ///< [B, N, N] bool, within `hops` edges (self included)
+  torch::Tensor action_mask;  ///< [B, N] bool, action nodes
+  torch::Tensor robot;        ///< [B] int64, robot node index
+  /// Action node indices of each graph (action i of graph b is node action_nodes[b][i]).
+  std::vector<std::vector<std::int64_t>> action_nodes;
+  std::int64_t size() const { return x.size(0); }
+};
+
+/// Pads `graphs` into one batch; `hops` is the node encoder's receptive field.
+/// Throws std::invalid_argument naming the graph when one has fewer than `features` columns,
+/// no robot node or no action.
+GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
+                      std::int64_t features);
+
+/// Multi-head attention with a per-graph boolean mask [B, N, N] (true = may attend), written
+/// here because torch::nn::MultiheadAttention (1.13) has no per-batch 3-D masks.
+struct MaskedAttentionImpl : torch::nn::Module {
+  MaskedAttentionImpl(std::int64_t embedding, std::int64_t heads);
+  torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& mask);
+  std::int64_t heads;
+  torch::nn::Linear q{nullptr}, k{nullptr}, v{nullptr}, out{nullptr};
+};
+TORCH_MODULE(MaskedAttention);
+
+/// Transformer encoder layer (post-norm): h = LN(h + MHA(h)); h = LN(h + FFN(h)).
+struct EncoderLayerImpl : torch::nn::Module {
+  EncoderLayerImpl(std::int64_t embedding, std::int64_t heads);
+  torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& mask);
+  MaskedAttention attention{nullptr};
+  torch::nn::Linear ff1{nullptr}, ff2{nullptr};
+  torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
+};
+TORCH_MODULE(EncoderLayer);
+
+/// Graph attention layer (Velickovic et al.) over the 1-hop adjacency, multi-head, concatenated
+/// heads, with a residual connection and layer norm.
+struct GatLayerImpl : torch::nn::Module {
+  GatLayerImpl(std::int64_t embedding, std::int64_t heads);
+  torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& adjacency);
+  std::int64_t heads;
+  torch::nn::Linear w{nullptr};
+  torch::Tensor a_src, a_dst;  ///< [heads, embedding / heads]
+  torch::nn::LayerNorm norm{nullptr};
+};
+TORCH_MODULE(GatLayer);
+
+/// Neighbouring + frontier aggregation: node embeddings [B, N, E].
+struct GraphTrunkImpl : torch::nn::Module {
+  explicit GraphTrunkImpl(const NetworkConfig& config);
+  torch::Tensor forward(const GraphBatch& batch);
+  torch::nn::Linear embed{nullptr};
+  torch::nn::ModuleList gat, encoder, frontier;
+};
+TORCH_MODULE(GraphTrunk);
+
+/// Actor: logits [B, N] over the nodes, -inf off the action nodes.
+struct ActorImpl : torch::nn::Module {
+  explicit ActorImpl(const NetworkConfig& config);
+  torch::Tensor forward(const GraphBatch& batch);
+  NetworkConfig config;
+  GraphTrunk trunk{nullptr};
+  torch::nn::Linear query{nullptr}, key{nullptr};
+};
+TORCH_MODULE(Actor);
+
+/// Critic: Q values [B, N], one per node (meaningful on action nodes, 0 elsewhere).
+struct CriticImpl : torch::nn::Module {
+  explicit CriticImpl(const NetworkConfig& config);
+  torch::Tensor forward(const GraphBatch& batch);
+  NetworkConfig config;
+  GraphTrunk trunk{nullptr};
+  torch::nn::Linear hidden{nullptr}, value{nullptr};
+};
+TORCH_MODULE(Critic);
+
+/// Log-probabilities [B, N] of the actor's logits (0 off the action nodes, not -inf, so that
+/// p * log p sums stay finite).
+torch::Tensor masked_log_softmax(const torch::Tensor& logits, const torch::Tensor& action_mask);
+
+/// Copies every parameter and buffer of `from` into `to` (same architecture):
+/// `tau` = 1 copies, else Polyak averaging to = (1 - tau) to + tau from.
+void soft_update(torch::nn::Module& to, const torch::nn::Module& from, double tau);
+
+/// Weights files: a torch archive holding the network config, a format tag and the actor's
+/// parameters (and, for training checkpoints, more modules under their own prefixes).
+inline constexpr const char* weights_format = "pegnav-learned-actor-v1";
+
+/// Writes the actor (config + parameters) to `file`.
+Result<void> save_actor(const Actor& actor, const std::string& file);
+/// Reads an actor: refuses a missing or corrupt file, another format, a bad config, or a
+/// parameter whose shape differs from what the stored config builds, naming file and tensor.
+Result<Actor> load_actor(const std::string& file);
+
+/// Flat (de)serialisation of a module's parameters and buffers under `prefix` (checkpoints
+/// hold several modules). `read_module` checks every tensor's presence and shape.
+void write_module(torch::serialize::OutputArchive& archive, const std::string& prefix,
+                  const torch::nn::Module& module);
+Result<void> read_module(torch::serialize::InputArchive& archive, const std::string& prefix,
+                         torch::nn::Module& module, const std::string& file);
+void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig& config);
+Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
+                                  const std::string& file);
+
+/// Number of scalar parameters.
+std::int64_t parameter_count(const torch::nn::Module& m);
+
+}  // namespace pegnav::learned

@@ -1,0 +1,89 @@
+#include "learned/learned_policy.hpp"
+
+#include <dlfcn.h>
+#include <malloc.h>
+
+#include <filesystem>
+#include <mutex>
+#include <random>
+
+#include "learned/network.hpp"
+
+namespace pegnav::policies {
+
+namespace fs = std::filesystem;
+
+struct LearnedPolicy::Impl {
+  learned::Actor actor{nullptr};
+  std::string file;
+  bool greedy = true;
+  std::mt19937_64 rng;
+};
+
+void tune_allocator_for_torch() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, static_cast<int>(2u << 30));
+  });
+}
+
+std::string shipped_weights_path(const std::string& plugin_file) {
+  return (fs::path(plugin_file).parent_path().parent_path() / "models" / "learned.pt").string();
+}
+
+namespace {
+std::string this_library() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&shipped_weights_path), &info) == 0 || !info.dli_fname)
+    return {};
+  return info.dli_fname;
+}
+}  // namespace
+
+LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) {
+  tune_allocator_for_torch();
+  torch::set_num_threads(static_cast<int>(p.threads));
+  impl_->file = p.weights.empty() ? shipped_weights_path(this_library()) : p.weights;
+  impl_->greedy = p.selection == "greedy";
+  if (!fs::exists(impl_->file))
+    throw ErrorException(make_error(
+        Errc::invalid_input,
+        "learned policy: weights file '" + impl_->file + "' does not exist" +
+            (p.weights.empty() ? " (the shipped model is missing from this installation)" : "")));
+  auto actor = learned::load_actor(impl_->file);
+  if (!actor) throw ErrorException(make_error(Errc::invalid_input,
+                                              "learned policy: " + actor.error().message));
+  impl_->actor = *actor;
+}
+
+LearnedPolicy::LearnedPolicy(LearnedPolicy&&) noexcept = default;
+LearnedPolicy& LearnedPolicy::operator=(LearnedPolicy&&) noexcept = default;
+LearnedPolicy::~LearnedPolicy() = default;
+
+std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const {
+  c10::InferenceMode guard;
+  const PolicyInput* graphs[] = {&input};
+  const auto& c = impl_->actor->config;
+  const auto batch = learned::make_batch(graphs, c.hops, c.features);
+  const auto p = torch::softmax(impl_->actor->forward(batch), -1)[0];
+  const auto acc = p.accessor<float, 1>();
+  std::vector<double> out;
+  out.reserve(input.action_indices.size());
+  for (const auto a : input.action_indices) out.push_back(acc[a]);
+  return out;
+}
+
+Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext&) {
+  const auto p = probabilities(input);
+  if (impl_->greedy)
+    return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+  std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
+  return pick(impl_->rng);
+}
+
+void LearnedPolicy::reset(std::uint64_t seed) { impl_->rng.seed(seed); }
+
+const std::string& LearnedPolicy::weights_file() const { return impl_->file; }
+
+}  // namespace pegnav::policies

@@ -1,0 +1,372 @@
+#include "learned/network.hpp"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+
+namespace pegnav::learned {
+
+namespace {
+
+torch::Tensor bool_tensor(std::vector<std::uint8_t>& data, torch::IntArrayRef sizes) {
+  return torch::from_blob(data.data(), sizes, torch::kUInt8).to(torch::kBool);
+}
+
+}  // namespace
+
+GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
+                      std::int64_t features) {
+  const auto B = static_cast<std::int64_t>(graphs.size());
+  std::int64_t N = 1;
+  for (std::size_t b = 0; b < graphs.size(); ++b) {
+    const PolicyInput& g = *graphs[b];
+    const std::string which = "policy graph " + std::to_string(b);
+    if (g.features.cols() < features)
+      throw std::invalid_argument(which + " has " + std::to_string(g.features.cols()) +
+                                  " feature columns, the network reads " +
+                                  std::to_string(features));
+    if (g.robot_index < 0 || static_cast<std::size_t>(g.robot_index) >= g.node_count())
+      throw std::invalid_argument(which + " has no robot node");
+    if (g.action_indices.empty()) throw std::invalid_argument(which + " has no action node");
+    N = std::max<std::int64_t>(N, static_cast<std::int64_t>(g.node_count()));
+  }
+  std::vector<float> x(static_cast<std::size_t>(B * N * features), 0.0f);
+  std::vector<std::uint8_t> node(static_cast<std::size_t>(B * N), 0);
+  std::vector<std::uint8_t> adj(static_cast<std::size_t>(B * N * N), 0);
+  std::vector<std::uint8_t> reach(static_cast<std::size_t>(B * N * N), 0);
+  std::vector<std::uint8_t> act(static_cast<std::size_t>(B * N), 0);
+  std::vector<std::int64_t> robot(static_cast<std::size_t>(B), 0);
+  GraphBatch out;
+  out.action_nodes.resize(graphs.size());
+
+  std::vector<std::vector<std::int32_t>> nbrs;
+  std::vector<std::int32_t> depth;
+  std::deque<std::int32_t> queue;
+  for (std::int64_t b = 0; b < B; ++b) {
+    const PolicyInput& g = *graphs[static_cast<std::size_t>(b)];
+    const auto n = static_cast<std::int64_t>(g.node_count());
+    auto at = [&](std::int64_t i, std::int64_t j) {
+      return static_cast<std::size_t>((b * N + i) * N + j);
+    };
+    for (std::int64_t i = 0; i < n; ++i) {
+      node[static_cast<std::size_t>(b * N + i)] = 1;
+      for (std::int64_t f = 0; f < features; ++f)
+        x[static_cast<std::size_t>((b * N + i) * features + f)] =
+            g.features(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(f));
+    }
+    for (std::int64_t i = 0; i < N; ++i) adj[at(i, i)] = reach[at(i, i)] = 1;
+    nbrs.assign(static_cast<std::size_t>(n), {});
+    for (const auto& e : g.edges) {
+      adj[at(e[0], e[1])] = adj[at(e[1], e[0])] = 1;
+      nbrs[static_cast<std::size_t>(e[0])].push_back(e[1]);
+      nbrs[static_cast<std::size_t>(e[1])].push_back(e[0]);
+    }
+    // Breadth-first search from every node, cut at `hops` edges.
+    for (std::int32_t s = 0; s < n; ++s) {
+      depth.assign(static_cast<std::size_t>(n), -1);
+      depth[static_cast<std::size_t>(s)] = 0;
+      queue.assign(1, s);
+      while (!queue.empty()) {
+        const std::int32_t u = queue.front();
+        queue.pop_front();
+        reach[at(s, u)] = 1;
+        if (depth[static_cast<std::size_t>(u)] == hops) continue;
+        for (const std::int32_t w : nbrs[static_cast<std::size_t>(u)])
+          if (depth[static_cast<std::size_t>(w)] < 0) {
+            depth[static_cast<std::size_t>(w)] = depth[static_cast<std::size_t>(u)] + 1;
+            queue.push_back(w);
+          }
+      }
+    }
+    for (const std::int32_t a : g.action_indices) {
+      act[static_cast<std::size_t>(b * N + a)] = 1;
+      out.action_nodes[static_cast<std::size_t>(b)].push_back(a);
+    }
+    robot[static_cast<std::size_t>(b)] = g.robot_index;
+  }
+  out.x = torch::from_blob(x.data(), {B, N, features}, torch::kFloat32).clone();
+  out.node_mask = bool_tensor(node, {B, N});
+  out.adjacency = bool_tensor(adj, {B, N, N});
+  out.reach = bool_tensor(reach, {B, N, N});
+  out.action_mask = bool_tensor(act, {B, N});
+  out.robot = torch::from_blob(robot.data(), {B}, torch::kInt64).clone();
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+MaskedAttentionImpl::MaskedAttentionImpl(std::int64_t embedding, std::int64_t heads_)
+    : heads(heads_),
+      q(register_module("q", torch::nn::Linear(embedding, embedding))),
+      k(register_module("k", torch::nn::Linear(embedding, embedding))),
+      v(register_module("v", torch::nn::Linear(embedding, embedding))),
+      out(register_module("out", torch::nn::Linear(embedding, embedding))) {}
+
+torch::Tensor MaskedAttentionImpl::forward(const torch::Tensor& h, const torch::Tensor& mask) {
+  const auto B = h.size(0), N = h.size(1), E = h.size(2), d = E / heads;
+  auto split = [&](const torch::Tensor& t) { return t.view({B, N, heads, d}).transpose(1, 2); };
+  const auto qh = split(q(h)), kh = split(k(h)), vh = split(v(h));
+  auto scores = torch::matmul(qh, kh.transpose(-2, -1)) / std::sqrt(static_cast<double>(d));
+  scores = scores.masked_fill(mask.unsqueeze(1).logical_not(), -1e9);
+  const auto o = torch::matmul(torch::softmax(scores, -1), vh);
+  return out(o.transpose(1, 2).reshape({B, N, E}));
+}
+
+EncoderLayerImpl::EncoderLayerImpl(std::int64_t embedding, std::int64_t heads)
+    : attention(register_module("attention", MaskedAttention(embedding, heads))),
+      ff1(register_module("ff1", torch::nn::Linear(embedding, 2 * embedding))),
+      ff2(register_module("ff2", torch::nn::Linear(2 * embedding, embedding))),
+      norm1(register_module("norm1",
+                            torch::nn::LayerNorm(torch::nn::LayerNormOptions({embedding})))),
+      norm2(register_module("norm2",
+                            torch::nn::LayerNorm(torch::nn::LayerNormOptions({embedding})))) {}
+
+torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& h, const torch::Tensor& mask) {
+  auto y = norm1(h + attention(h, mask));
+  return norm2(y + ff2(torch::relu(ff1(y))));
+}
+
+GatLayerImpl::GatLayerImpl(std::int64_t embedding, std::int64_t heads_)
+    : heads(heads_),
+      w(register_module("w", torch::nn::Linear(torch::nn::LinearOptions(embedding, embedding)
+                                                   .bias(false)))),
+      norm(register_module("norm",
+                           torch::nn::LayerNorm(torch::nn::LayerNormOptions({embedding})))) {
+  const auto d = embedding / heads;
+  const double bound = std::sqrt(6.0 / static_cast<double>(d + 1));  // Glorot, as in GAT
+  a_src = register_parameter("a_src", torch::empty({heads, d}).uniform_(-bound, bound));
+  a_dst = register_parameter("a_dst", torch::empty({heads, d}).uniform_(-bound, bound));
+}
+
+torch::Tensor GatLayerImpl::forward(const torch::Tensor& h, const torch::Tensor& adjacency) {
+  const auto B = h.size(0), N = h.size(1), E = h.size(2), d = E / heads;
+  const auto wh = w(h).view({B, N, heads, d});
+  const auto s = (wh * a_src).sum(-1).permute({0, 2, 1});  // [B, H, N]
+  const auto t = (wh * a_dst).sum(-1).permute({0, 2, 1});
+  auto e = torch::leaky_relu(s.unsqueeze(-1) + t.unsqueeze(-2), 0.2);  // [B, H, N, N]
+  e = e.masked_fill(adjacency.unsqueeze(1).logical_not(), -1e9);
+  const auto o = torch::matmul(torch::softmax(e, -1), wh.transpose(1, 2));  // [B, H, N, d]
+  return norm(h + torch::elu(o.transpose(1, 2).reshape({B, N, E})));
+}
+
+GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c)
+    : embed(register_module("embed", torch::nn::Linear(c.features, c.embedding))),
+      gat(register_module("gat", torch::nn::ModuleList())),
+      encoder(register_module("encoder", torch::nn::ModuleList())),
+      frontier(register_module("frontier", torch::nn::ModuleList())) {
+  for (std::int64_t i = 0; i < c.gat_layers; ++i) gat->push_back(GatLayer(c.embedding, c.heads));
+  for (std::int64_t i = 0; i < c.encoder_layers; ++i)
+    encoder->push_back(EncoderLayer(c.embedding, c.heads));
+  for (std::int64_t i = 0; i < c.frontier_layers; ++i)
+    frontier->push_back(EncoderLayer(c.embedding, c.heads));
+}
+
+torch::Tensor GraphTrunkImpl::forward(const GraphBatch& batch) {
+  auto h = embed(batch.x);
+  for (const auto& m : *gat) h = m->as<GatLayer>()->forward(h, batch.adjacency);
+  for (const auto& m : *encoder) h = m->as<EncoderLayer>()->forward(h, batch.reach);
+  if (!frontier->is_empty()) {
+    // Every node may read the action nodes (and itself); the robot row collects them all.
+    const auto N = batch.x.size(1);
+    const auto eye = torch::eye(N, torch::kBool).unsqueeze(0);
+    const auto mask = batch.action_mask.unsqueeze(1).logical_or(eye);
+    for (const auto& m : *frontier) h = m->as<EncoderLayer>()->forward(h, mask);
+  }
+  return h;
+}
+
+namespace {
+torch::Tensor robot_rows(const torch::Tensor& h, const torch::Tensor& robot) {
+  return h.index({torch::arange(h.size(0)), robot});  // [B, E]
+}
+}  // namespace
+
+ActorImpl::ActorImpl(const NetworkConfig& c)
+    : config(c),
+      trunk(register_module("trunk", GraphTrunk(c))),
+      query(register_module("query", torch::nn::Linear(c.embedding, c.embedding))),
+      key(register_module("key", torch::nn::Linear(c.embedding, c.embedding))) {}
+
+torch::Tensor ActorImpl::forward(const GraphBatch& batch) {
+  const auto h = trunk(batch);
+  const auto q = query(robot_rows(h, batch.robot));                        // [B, E]
+  const auto u = torch::bmm(key(h), q.unsqueeze(-1)).squeeze(-1) /         // [B, N]
+                 std::sqrt(static_cast<double>(config.embedding));
+  // Pointer layer with tanh clipping (Bello et al.), C = 10.
+  return (10.0 * torch::tanh(u))
+      .masked_fill(batch.action_mask.logical_not(), -std::numeric_limits<float>::infinity());
+}
+
+CriticImpl::CriticImpl(const NetworkConfig& c)
+    : config(c),
+      trunk(register_module("trunk", GraphTrunk(c))),
+      hidden(register_module("hidden", torch::nn::Linear(2 * c.embedding, c.embedding))),
+      value(register_module("value", torch::nn::Linear(c.embedding, 1))) {}
+
+torch::Tensor CriticImpl::forward(const GraphBatch& batch) {
+  const auto h = trunk(batch);
+  const auto r = robot_rows(h, batch.robot).unsqueeze(1).expand_as(h);
+  const auto q = value(torch::relu(hidden(torch::cat({h, r}, -1)))).squeeze(-1);
+  return q.masked_fill(batch.action_mask.logical_not(), 0.0);
+}
+
+torch::Tensor masked_log_softmax(const torch::Tensor& logits, const torch::Tensor& action_mask) {
+  return torch::log_softmax(logits, -1).masked_fill(action_mask.logical_not(), 0.0);
+}
+
+void soft_update(torch::nn::Module& to, const torch::nn::Module& from, double tau) {
+  torch::NoGradGuard no_grad;
+  const auto src = from.parameters();
+  auto dst = to.parameters();
+  for (std::size_t i = 0; i < dst.size(); ++i) {
+    if (tau >= 1.0)
+      dst[i].copy_(src[i]);
+    else
+      dst[i].mul_(1.0 - tau).add_(src[i], tau);
+  }
+}
+
+std::int64_t parameter_count(const torch::nn::Module& m) {
+  std::int64_t n = 0;
+  for (const auto& p : m.parameters()) n += p.numel();
+  return n;
+}
+
+// --- weights files ---------------------------------------------------------------------------
+
+namespace {
+
+std::string flat_key(const std::string& prefix, std::string name) {
+  for (std::size_t i = 0; (i = name.find('.', i)) != std::string::npos;) name.replace(i, 1, "__");
+  return prefix + "__" + name;
+}
+
+std::string shape_string(torch::IntArrayRef s) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(s[i]);
+  }
+  return out + "]";
+}
+
+constexpr const char* config_key = "network_config";
+constexpr const char* format_key = "format";
+
+}  // namespace
+
+void write_module(torch::serialize::OutputArchive& archive, const std::string& prefix,
+                  const torch::nn::Module& module) {
+  for (const auto& p : module.named_parameters(true))
+    archive.write(flat_key(prefix, p.key()), p.value());
+  for (const auto& b : module.named_buffers(true))
+    archive.write(flat_key(prefix, b.key()), b.value(), /*is_buffer=*/true);
+}
+
+Result<void> read_module(torch::serialize::InputArchive& archive, const std::string& prefix,
+                         torch::nn::Module& module, const std::string& file) {
+  torch::NoGradGuard no_grad;
+  auto read_all = [&](auto items, bool buffer) -> Result<void> {
+    for (auto& p : items) {
+      torch::Tensor t;
+      const std::string key = flat_key(prefix, p.key());
+      if (!archive.try_read(key, t, buffer))
+        return make_error(Errc::invalid_input, file + ": tensor '" + prefix + "." + p.key() +
+                                                   "' is missing (not a weights file of this "
+                                                   "network?)");
+      if (t.sizes() != p.value().sizes())
+        return make_error(Errc::invalid_input,
+                          file + ": tensor '" + prefix + "." + p.key() + "' has shape " +
+                              shape_string(t.sizes()) + ", the network expects " +
+                              shape_string(p.value().sizes()));
+      if (!torch::isfinite(t).all().item<bool>())
+        return make_error(Errc::invalid_input,
+                          file + ": tensor '" + prefix + "." + p.key() + "' holds NaN or inf");
+      p.value().copy_(t);
+    }
+    return ok();
+  };
+  if (auto r = read_all(module.named_parameters(true), false); !r) return r;
+  return read_all(module.named_buffers(true), true);
+}
+
+void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig& c) {
+  archive.write(format_key, c10::IValue(std::string(weights_format)));
+  archive.write(config_key, torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
+                                           c.frontier_layers, c.hops, c.features},
+                                          torch::kInt64));
+}
+
+Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
+                                  const std::string& file) {
+  c10::IValue format;
+  if (!archive.try_read(format_key, format) || !format.isString() ||
+      format.toStringRef() != weights_format)
+    return make_error(Errc::invalid_input, file + ": not a pegnav learned-policy weights file "
+                                                  "(format tag '" +
+                                                  std::string(weights_format) + "' missing)");
+  torch::Tensor t;
+  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) != 7 ||
+      t.scalar_type() != torch::kInt64)
+    return make_error(Errc::invalid_input, file + ": the network config record is missing or "
+                                                  "malformed");
+  const auto v = t.accessor<std::int64_t, 1>();
+  NetworkConfig c;
+  c.embedding = v[0];
+  c.heads = v[1];
+  c.gat_layers = v[2];
+  c.encoder_layers = v[3];
+  c.frontier_layers = v[4];
+  c.hops = v[5];
+  c.features = v[6];
+  const bool in_range = c.embedding >= 4 && c.embedding <= 1024 && c.heads >= 1 &&
+                        c.heads <= 64 && c.gat_layers >= 0 && c.gat_layers <= 16 &&
+                        c.encoder_layers >= 0 && c.encoder_layers <= 16 &&
+                        c.frontier_layers >= 0 && c.frontier_layers <= 16 && c.hops >= 1 &&
+                        c.hops <= 64 && c.features >= 1 && c.features <= 64;
+  if (!in_range)
+    return make_error(Errc::invalid_input, file + ": the network config record is out of range");
+  if (auto r = c.validate(); !r)
+    return make_error(Errc::invalid_input, file + ": " + r.error().message);
+  return c;
+}
+
+Result<void> save_actor(const Actor& actor, const std::string& file) {
+  try {
+    torch::serialize::OutputArchive archive;
+    write_config(archive, actor->config);
+    write_module(archive, "actor", *actor);
+    archive.save_to(file);
+    return ok();
+  } catch (const std::exception& e) {
+    return make_error(Errc::io, file + ": cannot write the weights: " + e.what());
+  }
+}
+
+Result<Actor> load_actor(const std::string& file) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(file);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    return make_error(Errc::invalid_input,
+                      file + ": cannot read the weights file (missing, truncated or not a torch "
+                             "archive): " + what);
+  }
+  try {
+    auto config = read_config(archive, file);
+    if (!config) return std::move(config).error();
+    Actor actor(*config);
+    if (auto r = read_module(archive, "actor", *actor, file); !r) return std::move(r).error();
+    actor->eval();
+    return actor;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return make_error(Errc::invalid_input, file + ": corrupt weights file: " +
+                                               what.substr(0, what.find('\n')));
+  }
+}
+
+}  // namespace pegnav::learned

@@ -1,0 +1,31 @@
+#pragma once
+// Small policy graphs for the learned policy's tests: a path of `path` nodes (robot first) with
+// `frontiers` frontier nodes hanging off random path nodes, random features in [-1, 1].
+#include <random>
+
+#include "pegnav/core/policy_input.hpp"
+
+namespace pegnav::learned::test {
+
+inline PolicyInput random_graph(int path, int frontiers, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  PolicyInput in;
+  const int n = path + frontiers;
+  in.features = FeatureMatrix(n, feature::count);
+  for (int i = 0; i < n; ++i) {
+    for (int f = 0; f < feature::count; ++f) in.features(i, f) = u(rng);
+    in.positions.push_back({static_cast<double>(i), 0.0});
+    in.vertices.push_back(static_cast<RoadmapVertex>(i));
+  }
+  for (int i = 1; i < path; ++i) in.edges.push_back({i - 1, i});
+  std::uniform_int_distribution<int> at(0, path - 1);
+  for (int k = 0; k < frontiers; ++k) {
+    in.edges.push_back({at(rng), path + k});
+    in.action_indices.push_back(path + k);
+  }
+  in.robot_index = 0;
+  return in;
+}
+
+}  // namespace pegnav::learned::test

@@ -1,0 +1,220 @@
+// The graph network: shapes and masks, padding invariance, gradients against finite
+// differences, and weights files (round trip and every refusal).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "graphs.hpp"
+#include "learned/network.hpp"
+
+using namespace pegnav;
+using namespace pegnav::learned;
+namespace fs = std::filesystem;
+
+namespace {
+
+NetworkConfig small_config() {
+  NetworkConfig c;
+  c.embedding = 16;
+  c.heads = 2;
+  c.gat_layers = 1;
+  c.encoder_layers = 1;
+  c.frontier_layers = 1;
+  c.hops = 3;
+  return c;
+}
+
+fs::path temp_dir(const std::string& name) {
+  auto d = fs::temp_directory_path() /
+           ("pegnav_learned_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("make_batch pads graphs and builds k-hop masks", "[learned][network]") {
+  const PolicyInput a = test::random_graph(4, 2, 1), b = test::random_graph(7, 3, 2);
+  const PolicyInput* graphs[] = {&a, &b};
+  const auto batch = make_batch(graphs, 2, feature::count);
+  CHECK(batch.x.sizes() == torch::IntArrayRef({2, 10, 3}));
+  CHECK(batch.node_mask[0].sum().item<int>() == 6);
+  CHECK(batch.action_mask[1].sum().item<int>() == 3);
+  // Path 0-1-2-3 in graph a: node 0 reaches 1 and 2 within 2 hops, not 3.
+  CHECK(batch.reach[0][0][1].item<bool>());
+  CHECK(batch.reach[0][0][2].item<bool>());
+  CHECK_FALSE(batch.reach[0][0][3].item<bool>());
+  CHECK_FALSE(batch.adjacency[0][0][2].item<bool>());
+  CHECK(batch.adjacency[0][2][2].item<bool>());
+  PolicyInput bad = a;
+  bad.action_indices.clear();
+  const PolicyInput* bads[] = {&a, &bad};
+  CHECK_THROWS_WITH(make_batch(bads, 2, 3), Catch::Contains("policy graph 1 has no action"));
+}
+
+TEST_CASE("actor and critic give one value per action node, independent of padding",
+          "[learned][network]") {
+  torch::manual_seed(0);
+  Actor actor(small_config());
+  Critic critic(small_config());
+  const PolicyInput a = test::random_graph(5, 3, 3), big = test::random_graph(30, 9, 4);
+  const PolicyInput* alone[] = {&a};
+  const PolicyInput* padded[] = {&a, &big};
+  torch::NoGradGuard ng;
+  const auto la = actor(make_batch(alone, 7, 3))[0];
+  const auto lp = actor(make_batch(padded, 7, 3))[0];
+  const auto qa = critic(make_batch(alone, 7, 3))[0];
+  const auto qp = critic(make_batch(padded, 7, 3))[0];
+  for (int i = 0; i < 8; ++i) {
+    const bool action = i >= 5;
+    CHECK(std::isfinite(la[i].item<float>()) == action);
+    if (action) {
+      CHECK(la[i].item<float>() == Approx(lp[i].item<float>()).margin(1e-4));
+      CHECK(qa[i].item<float>() == Approx(qp[i].item<float>()).margin(1e-4));
+    } else {
+      CHECK(qa[i].item<float>() == 0.0f);
+    }
+  }
+  const auto logp = masked_log_softmax(lp.unsqueeze(0), make_batch(padded, 7, 3).action_mask[0]
+                                                            .unsqueeze(0));
+  CHECK(logp.exp().masked_select(make_batch(padded, 7, 3).action_mask[0].unsqueeze(0))
+            .sum()
+            .item<float>() == Approx(1.0).margin(1e-5));
+  CHECK(std::isfinite(logp.sum().item<float>()));
+}
+
+TEST_CASE("network gradients match finite differences", "[learned][network][gradient]") {
+  torch::manual_seed(1);
+  Actor actor(small_config());
+  Critic critic(small_config());
+  actor->to(torch::kDouble);
+  critic->to(torch::kDouble);
+  const PolicyInput a = test::random_graph(6, 3, 5), b = test::random_graph(4, 2, 6);
+  const PolicyInput* graphs[] = {&a, &b};
+  auto batch = make_batch(graphs, 3, 3);
+  batch.x = batch.x.to(torch::kDouble);
+  const auto weights = torch::randn({2, 9}, torch::kDouble);
+  auto loss_of = [&](bool is_actor) {
+    if (is_actor) {
+      const auto logp = masked_log_softmax(actor(batch), batch.action_mask);
+      return (logp * weights).sum();
+    }
+    return (critic(batch) * weights).sum();
+  };
+  for (bool is_actor : {true, false}) {
+    torch::nn::Module& m = is_actor ? static_cast<torch::nn::Module&>(*actor)
+                                    : static_cast<torch::nn::Module&>(*critic);
+    m.zero_grad();
+    loss_of(is_actor).backward();
+    int checked = 0;
+    for (auto& p : m.named_parameters()) {
+      auto flat = p.value().view(-1);
+      const auto g = p.value().grad().view(-1);
+      for (std::int64_t k = 0; k < std::min<std::int64_t>(flat.numel(), 2); ++k) {
+        const double eps = 1e-6;
+        double up, down;
+        {
+          torch::NoGradGuard ng;
+          const double v = flat[k].item<double>();
+          flat[k] = v + eps;
+          up = loss_of(is_actor).item<double>();
+          flat[k] = v - eps;
+          down = loss_of(is_actor).item<double>();
+          flat[k] = v;
+        }
+        const double numeric = (up - down) / (2 * eps);
+        INFO((is_actor ? "actor " : "critic ") << p.key() << "[" << k << "]");
+        CHECK(g[k].item<double>() == Approx(numeric).margin(1e-6).epsilon(1e-4));
+        ++checked;
+      }
+    }
+    CHECK(checked > 20);
+  }
+}
+
+TEST_CASE("weights files round-trip and refuse bad files", "[learned][weights]") {
+  const auto dir = temp_dir("weights");
+  torch::manual_seed(2);
+  Actor actor(small_config());
+  const std::string file = (dir / "a.pt").string();
+  REQUIRE(save_actor(actor, file).ok());
+  auto loaded = load_actor(file);
+  REQUIRE(loaded.ok());
+  CHECK((*loaded)->config == small_config());
+  const PolicyInput g = test::random_graph(5, 4, 7);
+  const PolicyInput* graphs[] = {&g};
+  {
+    torch::NoGradGuard ng;
+    const auto b = make_batch(graphs, 3, 3);
+    CHECK(torch::allclose(actor(b).masked_fill(b.action_mask.logical_not(), 0),
+                          (*loaded)(b).masked_fill(b.action_mask.logical_not(), 0)));
+  }
+
+  SECTION("missing") {
+    auto r = load_actor((dir / "none.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().code == Errc::invalid_input);
+    CHECK_THAT(r.error().message, Catch::Contains("none.pt"));
+  }
+  SECTION("truncated") {
+    const auto bytes = fs::file_size(file);
+    fs::copy_file(file, dir / "t.pt", fs::copy_options::overwrite_existing);
+    fs::resize_file(dir / "t.pt", bytes / 2);
+    auto r = load_actor((dir / "t.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("t.pt") && Catch::Contains("cannot read"));
+  }
+  SECTION("not a torch archive") {
+    std::ofstream(dir / "text.pt") << "hello\n";
+    auto r = load_actor((dir / "text.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("text.pt"));
+  }
+  SECTION("another archive") {
+    torch::serialize::OutputArchive other;
+    other.write("something", torch::ones({3}));
+    other.save_to((dir / "other.pt").string());
+    auto r = load_actor((dir / "other.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("not a pegnav learned-policy weights file"));
+  }
+  SECTION("shape mismatch") {
+    // The config record says embedding 32, the tensors were made with 16.
+    torch::serialize::OutputArchive skew;
+    NetworkConfig c = small_config();
+    c.embedding = 32;
+    write_config(skew, c);
+    write_module(skew, "actor", *actor);
+    skew.save_to((dir / "skew.pt").string());
+    auto r = load_actor((dir / "skew.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("skew.pt") && Catch::Contains("has shape") &&
+                                      Catch::Contains("expects"));
+  }
+  SECTION("NaN weights") {
+    Actor broken(small_config());
+    {
+      torch::NoGradGuard ng;
+      broken->query->weight[0][0] = std::numeric_limits<float>::quiet_NaN();
+    }
+    REQUIRE(save_actor(broken, (dir / "nan.pt").string()).ok());
+    auto r = load_actor((dir / "nan.pt").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("NaN"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("soft_update copies and averages parameters", "[learned][network]") {
+  torch::manual_seed(3);
+  Critic a(small_config()), b(small_config());
+  soft_update(*b, *a, 1.0);
+  for (std::size_t i = 0; i < a->parameters().size(); ++i)
+    CHECK(torch::equal(a->parameters()[i], b->parameters()[i]));
+  Critic c(small_config());
+  const auto before = b->parameters()[0].clone();
+  soft_update(*b, *c, 0.25);
+  CHECK(torch::allclose(b->parameters()[0], 0.75 * before + 0.25 * c->parameters()[0]));
+}
