@@ -5,4 +5,5 @@ pegnav_add_module(sim
 pegnav_add_tests(sim_tests
   SOURCES test/lidar_test.cpp test/integrate_test.cpp test/window_test.cpp
           test/robot_test.cpp test/collision_test.cpp test/crowd_test.cpp
-  DEPS pegnav::sim)
+          test/equivalence_test.cpp
+  DEPS pegnav::sim pegnav::mapgen)

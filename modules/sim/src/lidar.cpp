@@ -93,32 +93,106 @@ template <class Block>
   return false;
 }
 
-/// Amanatides-Woo traversal of two beams over the blocking test `B`, up to R cells. Each
-/// beam is a chain of dependent steps; stepping two (neighbouring, so of similar length) in
-/// turn lets the chains overlap in the core.
-template <class Block>
-void cast_two(const Blocker& B, const Block& b, const Ray& r0, const Ray& r1, double R, Cast& c0,
-              Cast& c1) {
+/// One exact crossing of a beam in its bounds-free phase, as `advance` takes it (the range
+/// was tested by the caller).
+[[gnu::always_inline]] inline int exact_step(detail::Run& u, const Cell*& p, Cast& out) {
+  const Cell* from = p;
+  bool corner = false;
+  const double t = u.exact(p, corner);
+  if ((corner && from[u.oj] != Cell::free && from[u.on] != Cell::free) || *p != Cell::free) {
+    out = {t, true};
+    return 1;
+  }
+  return 0;
+}
+
+/// A beam in its bounds-free phase: every cell it enters before `lim` (<= R) is inside the
+/// grid. `whole`: `lim == R`, the beam reaches its range inside the grid.
+struct Fast {
+  detail::Run u;
+  const Cell* p = nullptr;
+  double lim = 0.0;
+  bool whole = false;
+  const std::ptrdiff_t* minor_off = nullptr;  ///< {0, u.on}: selected by the minor-step bit
+};
+
+/// One iteration of a beam in its bounds-free phase: 0 = it goes on, 1 = it is done (`out`
+/// set), 2 = it leaves the phase.
+[[gnu::always_inline]] inline int fast_step(Fast& f, Cast& out) {
+  if (!(f.u.major() < f.lim)) [[unlikely]] {
+    if (!f.whole) return 2;
+    // The last crossings before the range.
+    if (!(std::min(f.u.major(), f.u.minor()) < f.lim)) {
+      out = {f.lim, false};
+      return 1;
+    }
+    return exact_step(f.u, f.p, out);
+  }
+  detail::Run::Value tn1;
+  std::ptrdiff_t minor;
+  if (f.u.plan(tn1, minor)) [[likely]] {
+    // The minor crossing first, if any (else `q` is the current cell, which is free).
+    const Cell* q = f.p + f.minor_off[minor];
+    if (*q != Cell::free) {
+      out = {f.u.minor(), true};
+      return 1;
+    }
+    f.p = q + f.u.oj;
+    if (*f.p != Cell::free) {
+      out = {f.u.major(), true};
+      return 1;
+    }
+    f.u.commit(tn1);
+    return 0;
+  }
+  return exact_step(f.u, f.p, out);  // two crossings within 2 tie_eps
+}
+
+/// A beam after its bounds-free phase (state `s` of `fast_step`): the rest with bounds tests.
+/// Takes its state by value, so that the caller's stays in registers.
+[[gnu::noinline]] void finish_beam(const Blocker& B, detail::Dda d, Fast f, double R, int s,
+                                   Cast& out) {
+  while (s == 0) s = fast_step(f, out);
+  if (s == 1) return;
+  f.u.store(d);
+  detail::RowMajor(B.w).cell(f.p - B.cells, d.ix, d.iy);
+  while (!advance(B, d, R, out)) {
+  }
+}
+
+/// Amanatides-Woo traversal of two beams up to R cells, `e0` / `e1` the extents of their
+/// bounds-free phases (`detail::inner_extent`). Each beam is a chain of dependent steps;
+/// stepping two (neighbouring, so of similar length) in turn lets the chains overlap in the
+/// core. The first crossing and the phase past the extent test bounds (the origin cell may
+/// block, or be outside).
+void cast_two(const Blocker& B, const Ray& r0, const Ray& r1, double R, double e0, double e1,
+              Cast& c0, Cast& c1) {
   bool done0 = settle(B, r0, R, c0), done1 = settle(B, r1, R, c1);
   detail::Dda d0(r0), d1(r1);
   // No step bound is needed: the crossings grow by >= ~1 cell every two steps, so a beam
   // ends at R, or at the border (outside blocks; an origin outside is settled above).
-  while (!done0 && !done1) {
-    done0 = advance(b, d0, R, c0);
-    done1 = advance(b, d1, R, c1);
+  if (!done0) done0 = advance(B, d0, R, c0);
+  if (!done1) done1 = advance(B, d1, R, c1);
+  const std::ptrdiff_t w = B.w;
+  // Not done: the current cell is free, so inside the grid.
+  Fast f0{detail::Run(d0, w), done0 ? B.cells : B.cells + d0.iy * w + d0.ix, std::min(R, e0),
+          R <= e0};
+  Fast f1{detail::Run(d1, w), done1 ? B.cells : B.cells + d1.iy * w + d1.ix, std::min(R, e1),
+          R <= e1};
+  const std::ptrdiff_t off0[2] = {0, f0.u.on}, off1[2] = {0, f1.u.on};
+  f0.minor_off = off0;
+  f1.minor_off = off1;
+  int s0 = done0 ? 1 : 0, s1 = done1 ? 1 : 0;
+  Cast o0 = c0, o1 = c1;
+  while (s0 == 0 && s1 == 0) {
+    s0 = fast_step(f0, o0);
+    s1 = fast_step(f1, o1);
   }
-  while (!done0) done0 = advance(b, d0, R, c0);
-  while (!done1) done1 = advance(b, d1, R, c1);
+  c0 = o0;
+  c1 = o1;
+  if (s0 != 1) finish_beam(B, d0, f0, R, s0, c0);
+  if (s1 != 1) finish_beam(B, d1, f1, R, s1, c1);
 }
-
-/// The blocking test of a beam known to stay inside the grid (no bounds test).
-struct InsideBlocker {
-  const Cell* cells;
-  std::size_t w;
-  bool operator()(int x, int y) const noexcept {
-    return cells[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)] != Cell::free;
-  }
-};
 
 /// First intersection (metres) of the ray o + t d, t >= 0, with a disc; 0 when o is inside.
 /// Returns a negative value when the ray misses.
@@ -237,22 +311,12 @@ void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
     const detail::GridOrigin go = detail::grid_origin(truth, o);
     for (std::size_t i = 0; i < n; i += 2) {
       const std::size_t j = std::min(i + 1, n - 1);  // an odd count repeats the last beam
-      const Ray r0 = detail::setup_ray(go, detail::rotate({unit_x_[i], unit_y_[i]}, c, s));
-      const Ray r1 = detail::setup_ray(go, detail::rotate({unit_x_[j], unit_y_[j]}, c, s));
-      Cast c0{R, false}, c1{R, false};
-      // Every cell a beam visits holds a point of its first R cells: when both segments
-      // are one cell inside the grid, the bounds tests can go.
       const detail::Dir e0 = detail::rotate({unit_x_[i], unit_y_[i]}, c, s);
       const detail::Dir e1 = detail::rotate({unit_x_[j], unit_y_[j]}, c, s);
-      const double x0 = go.u + e0.x * R, y0 = go.v + e0.y * R;
-      const double x1 = go.u + e1.x * R, y1 = go.v + e1.y * R;
-      const double W = truth.width() - 1.0, H = truth.height() - 1.0;
-      const bool inside = std::min({go.u, x0, x1}) >= 1.0 && std::max({go.u, x0, x1}) <= W &&
-                          std::min({go.v, y0, y1}) >= 1.0 && std::max({go.v, y0, y1}) <= H;
-      if (inside)
-        cast_two(B, InsideBlocker{B.cells, static_cast<std::size_t>(B.w)}, r0, r1, R, c0, c1);
-      else
-        cast_two(B, B, r0, r1, R, c0, c1);
+      const Ray r0 = detail::setup_ray(go, e0), r1 = detail::setup_ray(go, e1);
+      Cast c0{R, false}, c1{R, false};
+      cast_two(B, r0, r1, R, detail::inner_extent(go, r0, B.w, B.h),
+               detail::inner_extent(go, r1, B.w, B.h), c0, c1);
       finish(i, c0);
       finish(j, c1);
     }

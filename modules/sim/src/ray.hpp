@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -95,17 +96,27 @@ inline Ray setup_ray(const GridOrigin& o, Dir d) {
   r.ix = static_cast<int>(o.fu);
   r.iy = static_cast<int>(o.fv);
   constexpr double inf = std::numeric_limits<double>::infinity();
+  // 1 / |dx| and 1 / |dy|, both divisions at once where SSE2 has them (correctly rounded,
+  // so the same values as one by one). A zero component divides 1 instead (no division by
+  // zero); its value is replaced below.
+  const double ax = dx != 0.0 ? std::abs(dx) : 1.0, ay = dy != 0.0 ? std::abs(dy) : 1.0;
+#if defined(__SSE2__)
+  const __m128d q = _mm_div_pd(_mm_set1_pd(1.0), _mm_set_pd(ay, ax));
+  const double qx = _mm_cvtsd_f64(q), qy = _mm_cvtsd_f64(_mm_unpackhi_pd(q, q));
+#else
+  const double qx = 1.0 / ax, qy = 1.0 / ay;
+#endif
   if (dx > 0) {
-    r.sx = 1, r.ddx = 1.0 / dx, r.tmx = (o.fu + 1.0 - o.u) * r.ddx;
+    r.sx = 1, r.ddx = qx, r.tmx = (o.fu + 1.0 - o.u) * r.ddx;
   } else if (dx < 0) {
-    r.sx = -1, r.ddx = -1.0 / dx, r.tmx = (o.u - o.fu) * r.ddx;
+    r.sx = -1, r.ddx = qx, r.tmx = (o.u - o.fu) * r.ddx;
   } else {
     r.ddx = inf, r.tmx = inf;
   }
   if (dy > 0) {
-    r.sy = 1, r.ddy = 1.0 / dy, r.tmy = (o.fv + 1.0 - o.v) * r.ddy;
+    r.sy = 1, r.ddy = qy, r.tmy = (o.fv + 1.0 - o.v) * r.ddy;
   } else if (dy < 0) {
-    r.sy = -1, r.ddy = -1.0 / dy, r.tmy = (o.v - o.fv) * r.ddy;
+    r.sy = -1, r.ddy = qy, r.tmy = (o.v - o.fv) * r.ddy;
   } else {
     r.ddy = inf, r.tmy = inf;
   }
@@ -170,6 +181,12 @@ struct Dda {
   double tmy() const {
     return _mm_cvtsd_f64(ty);
   }
+  double ddx() const {
+    return _mm_cvtsd_f64(dx);
+  }
+  double ddy() const {
+    return _mm_cvtsd_f64(dy);
+  }
   /// Parameter of the next crossing.
   double next() const {
     return _mm_cvtsd_f64(_mm_min_sd(tx, ty));
@@ -203,6 +220,12 @@ struct Dda {
   double tmy() const {
     return ty;
   }
+  double ddx() const {
+    return dx;
+  }
+  double ddy() const {
+    return dy;
+  }
   double next() const {
     return std::min(tx, ty);
   }
@@ -221,6 +244,147 @@ struct Dda {
     ty += dy;
     ix += sx;
     iy += sy;
+  }
+#endif
+};
+
+}  // namespace pegnav::detail
+
+namespace pegnav::detail {
+
+/// Beam parameter (cells) up to which ray `r` from `o` stays in the grid's inner box
+/// [1, w - 1] x [1, h - 1], less a margin: every cell a traversal enters before it holds a
+/// point of the segment up to there, so it lies inside the grid and needs no bounds test.
+/// 0 when the origin is outside the box; capped so that the rounding accumulated by the
+/// DDA's repeated additions stays far below the margin.
+inline double inner_extent(const GridOrigin& o, const Ray& r, int w, int h) {
+  const double W = w - 1.0, H = h - 1.0;
+  if (!r.valid || !(o.u >= 1.0 && o.u <= W && o.v >= 1.0 && o.v <= H)) return 0.0;
+  double t = 1e6;
+  if (r.sx > 0) t = std::min(t, (W - o.u) * r.ddx);
+  if (r.sx < 0) t = std::min(t, (o.u - 1.0) * r.ddx);
+  if (r.sy > 0) t = std::min(t, (H - o.v) * r.ddy);
+  if (r.sy < 0) t = std::min(t, (o.v - 1.0) * r.ddy);
+  return t - 0.01;
+}
+
+/// Flat index <-> cell of a row-major grid of width `w` (the division by a reciprocal,
+/// corrected, so it is exact).
+struct RowMajor {
+  std::ptrdiff_t w;
+  double inv_w;
+  explicit RowMajor(int width) : w(width), inv_w(1.0 / static_cast<double>(width)) {}
+  void cell(std::ptrdiff_t idx, int& x, int& y) const {
+    std::ptrdiff_t r = static_cast<std::ptrdiff_t>((static_cast<double>(idx) + 0.5) * inv_w);
+    std::ptrdiff_t c = idx - r * w;
+    if (c < 0) --r, c += w;
+    if (c >= w) ++r, c -= w;
+    x = static_cast<int>(c);
+    y = static_cast<int>(r);
+  }
+};
+
+/// The same traversal as `Dda`, seen along the beam's major axis (the one whose lines it
+/// crosses more often: `dj <= dn`) and stepping a cell pointer: the bounds-free inner loop of
+/// the sensor and the belief update. Between two major crossings there is at most one minor
+/// one (the next minor line is never more than `dn >= dj` beyond the last major crossing), so
+/// one iteration takes one or two crossings with a single decision, and advances the major
+/// parameter unconditionally: fewer instructions per crossing than `Dda::step`, same sums.
+///
+/// `plan` takes the decision; it declines (returns false) when the two next crossings are
+/// within `2 tie_eps` of each other, where `exact` then takes one crossing as `Dda` would
+/// (corner rule included). The margin makes the fast decision agree with the exact one
+/// whatever the rounding of `tj - 2 tie_eps`.
+struct Run {
+  static constexpr double fast_eps = 2.0 * tie_eps;
+  std::ptrdiff_t oj = 0, on = 0;  ///< pointer offsets of a major / minor step
+  bool xmajor = true;
+  Run() = default;
+  Run(const Dda& d, std::ptrdiff_t w) : xmajor(d.ddx() <= d.ddy()) {
+    if (xmajor) {
+      tj = d.tx, tn = d.ty, dj = d.dx, dn = d.dy, oj = d.sx, on = d.sy * w;
+    } else {
+      tj = d.ty, tn = d.tx, dj = d.dy, dn = d.dx, oj = d.sy * w, on = d.sx;
+    }
+  }
+  void store(Dda& d) const {
+    if (xmajor)
+      d.tx = tj, d.ty = tn;
+    else
+      d.tx = tn, d.ty = tj;
+  }
+#if defined(__SSE2__)
+  using Value = __m128d;
+  __m128d tj = _mm_setzero_pd(), tn = _mm_setzero_pd(), dj = _mm_setzero_pd(),
+          dn = _mm_setzero_pd();
+  double major() const {
+    return _mm_cvtsd_f64(tj);
+  }
+  double minor() const {
+    return _mm_cvtsd_f64(tn);
+  }
+  /// Next iteration: true when it is clear, with `minor_step` (0 / 1) telling whether a minor
+  /// crossing (at `minor()`) comes before the major one (at `major()`); `commit` takes both.
+  bool plan(__m128d& tn1, std::ptrdiff_t& minor_step) const {
+    const __m128d eps = _mm_set_sd(fast_eps);
+    const __m128d m = _mm_cmplt_sd(tn, _mm_sub_sd(tj, eps));
+    tn1 = _mm_add_sd(tn, _mm_and_pd(m, dn));
+    // The upper lanes of every parameter are +0 (`_mm_set_sd`, and the scalar operations
+    // keep their first operand's): the mask's upper bit is 0, no `& 1` is needed.
+    minor_step = _mm_movemask_pd(m);
+    return _mm_cvtsd_f64(_mm_sub_sd(tn1, tj)) > fast_eps;
+  }
+  void commit(__m128d tn1) {
+    tn = tn1;
+    tj = _mm_add_sd(tj, dj);
+  }
+  /// One exact crossing (`Dda::next` / `at_corner` / `step` / `step_corner`); `p` moves on.
+  /// Returns the crossing's parameter; `corner` tells whether it was a corner crossing.
+  template <class C>
+  double exact(C*& p, bool& corner) {
+    const double a = _mm_cvtsd_f64(tj), b = _mm_cvtsd_f64(tn);
+    const double t = std::min(a, b);
+    corner = std::abs(a - b) <= tie_eps;
+    if (corner) {
+      tj = _mm_add_sd(tj, dj), tn = _mm_add_sd(tn, dn), p += oj + on;
+    } else if (a < b) {
+      tj = _mm_add_sd(tj, dj), p += oj;
+    } else {
+      tn = _mm_add_sd(tn, dn), p += on;
+    }
+    return t;
+  }
+#else
+  using Value = double;
+  double tj = 0, tn = 0, dj = 0, dn = 0;
+  double major() const {
+    return tj;
+  }
+  double minor() const {
+    return tn;
+  }
+  bool plan(double& tn1, std::ptrdiff_t& minor_step) const {
+    const bool m = tn < tj - fast_eps;
+    tn1 = tn + (m ? dn : 0.0);
+    minor_step = m ? 1 : 0;
+    return tn1 - tj > fast_eps;
+  }
+  void commit(double tn1) {
+    tn = tn1;
+    tj += dj;
+  }
+  template <class C>
+  double exact(C*& p, bool& corner) {
+    const double t = std::min(tj, tn);
+    corner = std::abs(tj - tn) <= tie_eps;
+    if (corner) {
+      tj += dj, tn += dn, p += oj + on;
+    } else if (tj < tn) {
+      tj += dj, p += oj;
+    } else {
+      tn += dn, p += on;
+    }
+    return t;
   }
 #endif
 };
