@@ -18,3 +18,7 @@ if(PEGNAV_WITH_TORCH)
   target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train benchmark::benchmark)
   pegnav_warnings(pegnav_learned_bench)
 endif()
+if(TARGET pegnav_learned_bench)
+  target_compile_definitions(pegnav_learned_bench PRIVATE
+    PEGNAV_SHIPPED_MODEL="${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt")
+endif()

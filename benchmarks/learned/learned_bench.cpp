@@ -1,6 +1,7 @@
 // The learned policy's costs (LibTorch; a separate executable so that pegnav_bench does not
-// load torch): one greedy decision at policy-graph sizes 20 / 100 / 500, and one SAC update
-// (batch 64) at typical graph sizes. Threads: LibTorch intra-op threads.
+// load torch), with the shipped model's network sizes: one greedy decision (batching + actor
+// forward + argmax) at policy-graph sizes 20 / 100 / 500, and one SAC update (batch 32, the
+// training config's) at typical graph sizes. Second argument: LibTorch intra-op threads.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -37,11 +38,18 @@ std::shared_ptr<PolicyInput> graph(int n, std::uint64_t seed) {
   return in;
 }
 
+/// The shipped model (its sizes and weights), or the default sizes when it is missing.
+learned::Actor shipped() {
+  auto a = learned::load_actor(PEGNAV_SHIPPED_MODEL);
+  if (a) return *a;
+  torch::manual_seed(0);
+  return learned::Actor(learned::NetworkConfig{});
+}
+
 void BM_learned_decision(benchmark::State& st) {
   policies::tune_allocator_for_torch();
   torch::set_num_threads(static_cast<int>(st.range(1)));
-  torch::manual_seed(0);
-  learned::Actor actor{learned::NetworkConfig{}};
+  learned::Actor actor = shipped();
   actor->eval();
   const auto g = graph(static_cast<int>(st.range(0)), 1);
   const PolicyInput* gs[] = {g.get()};
@@ -51,6 +59,7 @@ void BM_learned_decision(benchmark::State& st) {
     benchmark::DoNotOptimize(actor->forward(batch).argmax().item<std::int64_t>());
   }
   st.counters["nodes"] = static_cast<double>(st.range(0));
+  st.counters["embedding"] = static_cast<double>(actor->config.embedding);
 }
 BENCHMARK(BM_learned_decision)
     ->Args({20, 1})->Args({100, 1})->Args({500, 1})->Args({100, 2})
@@ -59,7 +68,7 @@ BENCHMARK(BM_learned_decision)
 void BM_sac_update(benchmark::State& st) {
   policies::tune_allocator_for_torch();
   train::set_torch_threads(static_cast<int>(st.range(1)));
-  train::SacAgent agent(learned::NetworkConfig{}, train::SacParams{}, 0);
+  train::SacAgent agent(shipped()->config, train::SacParams{}, 0);
   train::ReplayBuffer replay(2048);
   std::mt19937_64 rng(2);
   std::uniform_int_distribution<int> size(static_cast<int>(st.range(0)) / 2,
@@ -68,7 +77,7 @@ void BM_sac_update(benchmark::State& st) {
     auto s = graph(size(rng), rng()), n = graph(size(rng), rng());
     replay.push({s, 0, -0.1, n, i % 20 == 0});
   }
-  for (auto _ : st) benchmark::DoNotOptimize(agent.update(replay.sample(64, rng)));
+  for (auto _ : st) benchmark::DoNotOptimize(agent.update(replay.sample(32, rng)));
   st.counters["updates/s"] = benchmark::Counter(static_cast<double>(st.iterations()),
                                                 benchmark::Counter::kIsRate);
 }

@@ -65,10 +65,11 @@ int main(int argc, char** argv) {
     return r.error().code == Errc::failed || r.error().code == Errc::unreachable ? 1 : 2;
   }
   std::printf("trained %lld episodes, %lld updates, %lld transitions in %.0f s; best held-back "
-              "SPL %.3f; model: %s\n",
+              "SPL %.3f; model: %s\nthis run: %.0f environment steps/s (rollouts), %.2f "
+              "updates/s\n",
               static_cast<long long>(r->progress.episodes),
               static_cast<long long>(r->progress.updates),
               static_cast<long long>(r->progress.transitions), r->progress.wall_s,
-              r->best_eval_spl, r->model.c_str());
+              r->best_eval_spl, r->model.c_str(), r->env_steps_per_s, r->updates_per_s);
   return 0;
 }

@@ -273,26 +273,37 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
   if (window < 1) return make_error(Errc::invalid_input, "curves window must be >= 1");
   // Per run: windowed means; then mean ± std over runs per window.
   std::vector<std::map<std::int64_t, std::array<double, 3>>> per_run;
+  std::map<std::int64_t, std::array<double, 2>> within;  // of the last run read
   for (const auto& run : runs) {
     auto rows = read_curves(run / run_files::curves_csv);
     if (!rows) return std::move(rows).error();
-    std::map<std::int64_t, std::array<double, 4>> acc;
+    std::map<std::int64_t, std::array<double, 6>> acc;  // sums: reward, steps, success, n, reward², steps²
     for (const auto& r : *rows) {
       auto& a = acc[(r.episode - 1) / window];
       a[0] += r.reward;
       a[1] += r.steps;
       a[2] += r.success;
       a[3] += 1;
+      a[4] += r.reward * r.reward;
+      a[5] += r.steps * r.steps;
     }
     std::map<std::int64_t, std::array<double, 3>> means;
-    for (const auto& [w, a] : acc) means[w] = {a[0] / a[3], a[1] / a[3], a[2] / a[3]};
+    for (const auto& [w, a] : acc) {
+      means[w] = {a[0] / a[3], a[1] / a[3], a[2] / a[3]};
+      within[w] = {std::sqrt(std::max(0.0, a[4] / a[3] - a[0] * a[0] / (a[3] * a[3]))),
+                   std::sqrt(std::max(0.0, a[5] / a[3] - a[1] * a[1] / (a[3] * a[3])))};
+    }
     per_run.push_back(std::move(means));
   }
+  // One run: the band is the spread of the episodes within each window; several runs: the
+  // spread of the runs' window means (the paper's Fig. 3).
+  const bool single = runs.size() == 1;
   std::error_code ec;
   fs::create_directories(out, ec);
   std::ofstream csv(out / run_files::curves_csv);
   if (!csv) return make_error(Errc::io, (out / run_files::curves_csv).string() + ": cannot be written");
   csv << "episode,reward_mean,reward_std,steps_mean,steps_std,success_mean,runs\n";
+  // (with one run, the std columns are the spread of the episodes within the window)
   viz::Series reward{fmt::format("{} run{}", runs.size(), runs.size() > 1 ? "s" : ""), {}, {}, {}};
   viz::Series steps = reward;
   for (const auto& [w, unused] : per_run.front()) {
@@ -305,6 +316,10 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
       for (int k = 0; k < 3; ++k) mean[static_cast<std::size_t>(k)] += v[static_cast<std::size_t>(k)] / n;
     for (const auto& v : vals)
       for (std::size_t k = 0; k < 3; ++k) var[k] += (v[k] - mean[k]) * (v[k] - mean[k]) / n;
+    if (single) {
+      var[0] = within[w][0] * within[w][0];
+      var[1] = within[w][1] * within[w][1];
+    }
     const double episode = static_cast<double>((w + 1) * window);
     csv << fmt::format("{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{}\n", (w + 1) * window, mean[0],
                        std::sqrt(var[0]), mean[1], std::sqrt(var[1]), mean[2], vals.size());
@@ -315,7 +330,7 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
     steps.mean.push_back(mean[1]);
     steps.std.push_back(std::sqrt(var[1]));
   }
-  const std::string band = runs.size() > 1 ? "mean ± std over runs" : "window mean";
+  const std::string band = single ? "window mean ± std" : "mean ± std over runs";
   return viz::write_plot_png(
       {viz::Panel{"Episode reward (" + band + ")", "episodes", "reward", {reward}},
        viz::Panel{"Steps per episode (" + band + ")", "episodes", "steps", {steps}}},
@@ -431,6 +446,7 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
   double update_credit = 0.0;
   double recent_reward = 0.0, recent_success = 0.0;
   UpdateStats last_stats;
+  double rollout_s = 0.0, update_s = 0.0, env_steps = 0.0, updates_here = 0.0;
 
   auto checkpoint = [&]() -> Result<void> {
     prog.wall_s = wall0 + std::chrono::duration<double>(Clock::now() - t0).count();
@@ -487,8 +503,11 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
         batch.push_back({fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)});
       }
     }
+    const auto r0 = Clock::now();
     auto rollouts = run_parallel(workers, agent, batch, false, tp);
     if (!rollouts) return std::move(rollouts).error();
+    rollout_s += std::chrono::duration<double>(Clock::now() - r0).count();
+    for (const auto& r : *rollouts) env_steps += static_cast<double>(r.result.steps);
     for (auto& r : *rollouts) {
       ++prog.episodes;
       for (auto& t : r.transitions) {
@@ -509,11 +528,14 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     curves.flush();
     // Updates.
     if (static_cast<std::int64_t>(replay.size()) >= tp.warmup_transitions) {
+      const auto u0 = Clock::now();
       for (; update_credit >= 1.0; update_credit -= 1.0) {
         const auto b = replay.sample(static_cast<std::size_t>(tp.batch_size), rng);
         last_stats = agent.update(b);
         ++prog.updates;
+        ++updates_here;
       }
+      update_s += std::chrono::duration<double>(Clock::now() - u0).count();
     } else {
       update_credit = 0.0;
     }
@@ -531,6 +553,8 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
   TrainSummary s;
   s.progress = prog;
   s.best_eval_spl = best_spl;
+  s.env_steps_per_s = rollout_s > 0 ? env_steps / rollout_s : 0.0;
+  s.updates_per_s = update_s > 0 ? updates_here / update_s : 0.0;
   s.model = o.out / run_files::model;
   return s;
 }

@@ -118,6 +118,9 @@ struct TrainOptions {
 
 struct TrainSummary {
   Progress progress;
+  /// This invocation's throughput: environment steps per second of rollout time, gradient
+  /// updates per second of update time.
+  double env_steps_per_s = 0.0, updates_per_s = 0.0;
   double best_eval_spl = -1.0;
   std::filesystem::path model;  ///< out/model.pt
 };
@@ -144,7 +147,8 @@ inline constexpr const char* eval_csv_header = "episode,updates,episodes,sr,spl,
 
 /// Mean ± std over runs (seeds) of episode reward and steps, in windows of `window` episodes:
 /// reads each run's curves.csv, writes DIR/curves.csv (episode,reward_mean,reward_std,
-/// steps_mean,steps_std,success_mean,runs) and DIR/curves.png.
+/// steps_mean,steps_std,success_mean,runs) and DIR/curves.png. With a single run the std is the
+/// spread of the episodes within each window.
 Result<void> write_curves(const std::vector<std::filesystem::path>& runs,
                           const std::filesystem::path& out, std::int64_t window = 50);
 
