@@ -115,7 +115,6 @@ Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision
 struct Worker {
   Pipeline pipeline;
   std::vector<LearnerPolicy::Decision> log;
-  LearnerPolicy* policy = nullptr;
 
   static Result<Worker> make(const NavigatorConfig& cfg, const Registry& reg) {
     ComposeOptions co;
@@ -369,6 +368,12 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
       else if (i < val_end)
         val_tasks.push_back(t);
     }
+    if (val_tasks.empty() && tp.eval_every > 0)
+      return make_error(Errc::invalid_input,
+                        fmt::format("{}: training.holdout {} leaves no validation map for the "
+                                    "periodic evaluation (hold back at least 2, or set "
+                                    "training.eval_every: 0)",
+                                    maps.string(), tp.holdout));
     auto& ms = cfg->map_source;
     if (ms.plugin != "dungeon_png") ms.values.clear();
     ms.plugin = "dungeon_png";
@@ -445,7 +450,6 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
   const double wall0 = prog.wall_s;
   double update_credit = 0.0;
   double recent_reward = 0.0, recent_success = 0.0;
-  UpdateStats last_stats;
   double rollout_s = 0.0, update_s = 0.0, env_steps = 0.0, updates_here = 0.0;
 
   auto checkpoint = [&]() -> Result<void> {
@@ -531,7 +535,7 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
       const auto u0 = Clock::now();
       for (; update_credit >= 1.0; update_credit -= 1.0) {
         const auto b = replay.sample(static_cast<std::size_t>(tp.batch_size), rng);
-        last_stats = agent.update(b);
+        agent.update(b);
         ++prog.updates;
         ++updates_here;
       }

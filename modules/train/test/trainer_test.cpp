@@ -150,5 +150,9 @@ TEST_CASE("train: bad runs are refused", "[train][trainer]") {
     auto r = run_training(o, testing::built_plugins());
     REQUIRE_FALSE(r.ok());
     CHECK_THAT(r.error().message, Catch::Contains("nothing left to train on"));
+    o.overrides = {"training.holdout=0"};
+    auto r0 = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r0.ok());
+    CHECK_THAT(r0.error().message, Catch::Contains("leaves no validation map"));
   }
 }
