@@ -57,27 +57,16 @@ SacAgent::SacAgent(SacAgent&&) noexcept = default;
 SacAgent& SacAgent::operator=(SacAgent&&) noexcept = default;
 SacAgent::~SacAgent() = default;
 
-namespace {
-std::vector<double> pick(const torch::Tensor& row, const PolicyInput& s) {
-  const auto acc = row.accessor<float, 1>();
-  std::vector<double> out;
-  out.reserve(s.action_indices.size());
-  for (const auto a : s.action_indices) out.push_back(acc[a]);
-  return out;
-}
-}  // namespace
-
 std::vector<double> SacAgent::probabilities(const PolicyInput& state) const {
-  c10::InferenceMode guard;
-  const PolicyInput* g[] = {&state};
-  return pick(torch::softmax(impl_->actor->forward(impl_->batch_of(g)), -1)[0], state);
+  return learned::action_probabilities(impl_->actor, state);
 }
 
 std::vector<double> SacAgent::q_values(const PolicyInput& state) const {
   c10::InferenceMode guard;
   const PolicyInput* g[] = {&state};
   const auto b = impl_->batch_of(g);
-  return pick(torch::min(impl_->q1->forward(b), impl_->q2->forward(b))[0], state);
+  return learned::action_values(torch::min(impl_->q1->forward(b), impl_->q2->forward(b))[0],
+                                state);
 }
 
 namespace {

@@ -51,14 +51,7 @@ class LearnerPolicy {
       : agent_(agent), greedy_(greedy), log_(log) {}
 
   Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
-    const auto p = agent_->probabilities(in);
-    std::size_t a = 0;
-    if (greedy_) {
-      a = static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
-    } else {
-      std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
-      a = pick(rng_);
-    }
+    const std::size_t a = policies::choose_action(agent_->probabilities(in), greedy_, rng_);
     log_->push_back({std::make_shared<const PolicyInput>(in), a,
                      ctx.state ? ctx.state->travelled : 0.0});
     return a;
@@ -212,6 +205,13 @@ class Bar {
   bool enabled_, tty_;
 };
 
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+  return f;
+}
+
 struct CurveRow {
   std::int64_t episode = 0;
   double reward = 0.0, steps = 0.0, success = 0.0;
@@ -229,9 +229,7 @@ Result<std::vector<CurveRow>> read_curves(const fs::path& file) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    const auto f = split_csv(line);
     if (f.size() != 12)
       return make_error(Errc::invalid_input,
                         fmt::format("{}:{}: expected 12 columns, found {}", file.string(), n,
@@ -434,9 +432,7 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     std::string line;
     std::getline(ev, line);
     while (std::getline(ev, line)) {
-      std::vector<std::string> f;
-      std::stringstream ss(line);
-      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      const auto f = split_csv(line);
       if (f.size() == 7) best_spl = std::max(best_spl, std::stod(f[4]));
     }
   }

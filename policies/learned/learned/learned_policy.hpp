@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ class LearnedPolicy {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Greedy: the index of the largest probability (the first on ties); else a sample of `p`.
+std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt19937_64& rng);
 
 /// The shipped model's path for a plugin at `plugin_file` (lib/pegnav/plugins/x.so ->
 /// lib/pegnav/models/learned.pt).

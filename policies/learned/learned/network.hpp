@@ -100,6 +100,12 @@ struct CriticImpl : torch::nn::Module {
 };
 TORCH_MODULE(Critic);
 
+/// The entries of a per-node row [N] at `input.action_indices`, as doubles.
+std::vector<double> action_values(const torch::Tensor& row, const PolicyInput& input);
+
+/// The actor's distribution over `input.action_indices` (one forward pass, no gradient).
+std::vector<double> action_probabilities(const Actor& actor, const PolicyInput& input);
+
 /// Log-probabilities [B, N] of the actor's logits (0 off the action nodes, not -inf, so that
 /// p * log p sums stay finite).
 torch::Tensor masked_log_softmax(const torch::Tensor& logits, const torch::Tensor& action_mask);

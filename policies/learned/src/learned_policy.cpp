@@ -3,9 +3,9 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <mutex>
-#include <random>
 
 #include "learned/network.hpp"
 
@@ -61,25 +61,18 @@ LearnedPolicy::LearnedPolicy(LearnedPolicy&&) noexcept = default;
 LearnedPolicy& LearnedPolicy::operator=(LearnedPolicy&&) noexcept = default;
 LearnedPolicy::~LearnedPolicy() = default;
 
+std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt19937_64& rng) {
+  if (greedy) return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+  std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
+  return pick(rng);
+}
+
 std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const {
-  c10::InferenceMode guard;
-  const PolicyInput* graphs[] = {&input};
-  const auto& c = impl_->actor->config;
-  const auto batch = learned::make_batch(graphs, c.hops, c.features);
-  const auto p = torch::softmax(impl_->actor->forward(batch), -1)[0];
-  const auto acc = p.accessor<float, 1>();
-  std::vector<double> out;
-  out.reserve(input.action_indices.size());
-  for (const auto a : input.action_indices) out.push_back(acc[a]);
-  return out;
+  return learned::action_probabilities(impl_->actor, input);
 }
 
 Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext&) {
-  const auto p = probabilities(input);
-  if (impl_->greedy)
-    return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
-  std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
-  return pick(impl_->rng);
+  return choose_action(probabilities(input), impl_->greedy, impl_->rng);
 }
 
 void LearnedPolicy::reset(std::uint64_t seed) { impl_->rng.seed(seed); }

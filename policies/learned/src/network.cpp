@@ -211,6 +211,22 @@ torch::Tensor CriticImpl::forward(const GraphBatch& batch) {
   return q.masked_fill(batch.action_mask.logical_not(), 0.0);
 }
 
+std::vector<double> action_values(const torch::Tensor& row, const PolicyInput& input) {
+  const auto acc = row.accessor<float, 1>();
+  std::vector<double> out;
+  out.reserve(input.action_indices.size());
+  for (const auto a : input.action_indices) out.push_back(acc[a]);
+  return out;
+}
+
+std::vector<double> action_probabilities(const Actor& actor, const PolicyInput& input) {
+  c10::InferenceMode guard;
+  const PolicyInput* graphs[] = {&input};
+  const auto& c = actor->config;
+  const auto batch = make_batch(graphs, c.hops, c.features);
+  return action_values(torch::softmax(actor.ptr()->forward(batch), -1)[0], input);
+}
+
 torch::Tensor masked_log_softmax(const torch::Tensor& logits, const torch::Tensor& action_mask) {
   return torch::log_softmax(logits, -1).masked_fill(action_mask.logical_not(), 0.0);
 }
@@ -311,25 +327,21 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
       t.scalar_type() != torch::kInt64)
     return make_error(Errc::invalid_input, file + ": the network config record is missing or "
                                                   "malformed");
+  // The record is checked like a config block: the ranges of NetworkConfig::fields and its
+  // validate().
+  static constexpr const char* names[] = {"embedding",       "heads", "gat_layers",
+                                          "encoder_layers",  "frontier_layers", "hops",
+                                          "features"};
   const auto v = t.accessor<std::int64_t, 1>();
-  NetworkConfig c;
-  c.embedding = v[0];
-  c.heads = v[1];
-  c.gat_layers = v[2];
-  c.encoder_layers = v[3];
-  c.frontier_layers = v[4];
-  c.hops = v[5];
-  c.features = v[6];
-  const bool in_range = c.embedding >= 4 && c.embedding <= 1024 && c.heads >= 1 &&
-                        c.heads <= 64 && c.gat_layers >= 0 && c.gat_layers <= 16 &&
-                        c.encoder_layers >= 0 && c.encoder_layers <= 16 &&
-                        c.frontier_layers >= 0 && c.frontier_layers <= 16 && c.hops >= 1 &&
-                        c.hops <= 64 && c.features >= 1 && c.features <= 64;
-  if (!in_range)
-    return make_error(Errc::invalid_input, file + ": the network config record is out of range");
-  if (auto r = c.validate(); !r)
-    return make_error(Errc::invalid_input, file + ": " + r.error().message);
-  return c;
+  ParamBlock block;
+  block.path = "network_config";
+  block.file = file;
+  for (int i = 0; i < 7; ++i) block.values[names[i]] = ParamValue{std::to_string(v[i]), file, 0};
+  auto c = parse_params<NetworkConfig>(block);
+  if (!c)
+    return make_error(Errc::invalid_input,
+                      file + ": the network config record is invalid: " + c.error().message);
+  return *c;
 }
 
 Result<void> save_actor(const Actor& actor, const std::string& file) {
