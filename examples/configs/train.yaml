@@ -22,6 +22,7 @@ training:
   checkpoint_every: 50
   r_arrival: 10.0
   w_path: -0.05
+  shaping: geodesic     # potential-based, from the simulator's truth (docs/learned.md)
   gamma: 0.99
   lr_actor: 0.001
   lr_critic: 0.001
@@ -32,3 +33,4 @@ training:
   encoder_layers: 1
   frontier_layers: 1
   hops: 7
+  planner_inputs: 1     # + roadmap distance, optimistic geodesic, excess (docs/learned.md)

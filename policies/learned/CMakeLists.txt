@@ -4,9 +4,9 @@ if(NOT PEGNAV_WITH_TORCH)
   return()
 endif()
 
-add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp)
+add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp)
 target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pegnav_learned PUBLIC pegnav::core torch PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav_policy_optimistic torch PRIVATE ${CMAKE_DL_LIBS})
 pegnav_warnings(pegnav_learned)
 
 pegnav_add_plugin(SOURCES plugin.cpp DEPS pegnav_learned)
@@ -27,5 +27,5 @@ else()
 endif()
 
 pegnav_add_tests(learned_tests
-  SOURCES test/network_test.cpp test/learned_policy_test.cpp
+  SOURCES test/network_test.cpp test/learned_policy_test.cpp test/planner_inputs_test.cpp
   DEPS pegnav_learned)

@@ -89,23 +89,34 @@ double field_distance(const DistanceField& field, const OccupancyGrid& grid, Poi
   return best;
 }
 
-std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
-                               const DistanceField& field, const OccupancyGrid& grid,
-                               double search) {
+std::vector<NodeCost> node_costs(const PolicyInput& in, const NavState& state,
+                                 const DistanceField& field, const OccupancyGrid& grid,
+                                 double search) {
   const Point2 robot = state.robot.position();
   // Without a usable robot vertex every node falls back to its straight distance.
   const bool has_road = state.roadmap && state.robot_vertex != no_vertex &&
                         state.robot_vertex < boost::num_vertices(*state.roadmap);
   const std::vector<double> road =
       has_road ? roadmap_distances(*state.roadmap, state.robot_vertex) : std::vector<double>{};
+  std::vector<NodeCost> out(in.node_count());
+  for (std::size_t node = 0; node < out.size(); ++node) {
+    const Point2 p = in.positions[node];
+    const RoadmapVertex v = node < in.vertices.size() ? in.vertices[node] : no_vertex;
+    out[node].to_node = (v != no_vertex && v < road.size()) ? road[v] : distance(robot, p);
+    out[node].to_goal = field_distance(field, grid, p, search);
+  }
+  return out;
+}
+
+std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
+                               const DistanceField& field, const OccupancyGrid& grid,
+                               double search) {
+  const Point2 robot = state.robot.position();
+  const std::vector<NodeCost> costs = node_costs(in, state, field, grid, search);
   std::size_t best = 0;
   double best_cost = inf;
   for (std::size_t a = 0; a < in.action_indices.size(); ++a) {
-    const auto node = static_cast<std::size_t>(in.action_indices[a]);
-    const Point2 p = in.positions[node];
-    const RoadmapVertex v = node < in.vertices.size() ? in.vertices[node] : no_vertex;
-    const double to_node = (v != no_vertex && v < road.size()) ? road[v] : distance(robot, p);
-    const double cost = to_node + field_distance(field, grid, p, search);
+    const double cost = costs[static_cast<std::size_t>(in.action_indices[a])].total();
     if (cost < best_cost) {
       best_cost = cost;
       best = a;

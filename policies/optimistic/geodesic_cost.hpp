@@ -60,6 +60,21 @@ class GoalFieldCache {
 double field_distance(const DistanceField& field, const OccupancyGrid& grid, Point2 p,
                       double search);
 
+/// The two parts of a node's cost: d_roadmap(robot, node) (Dijkstra on the roadmap; the straight
+/// distance for nodes without a roadmap vertex or without a usable robot vertex) and
+/// d_geodesic(node, goal) (`field_distance`). Either may be +inf.
+struct NodeCost {
+  double to_node = 0.0;
+  double to_goal = 0.0;
+  double total() const noexcept { return to_node + to_goal; }
+};
+
+/// `NodeCost` of every node of `in` (index = node index). One roadmap Dijkstra, then
+/// O(nodes * search window).
+std::vector<NodeCost> node_costs(const PolicyInput& in, const NavState& state,
+                                 const DistanceField& field, const OccupancyGrid& grid,
+                                 double search);
+
 /// argmin_a d_roadmap(robot, a) + d_geodesic(a, goal), lowest index on ties. Action nodes
 /// without a roadmap vertex use their straight distance to the robot instead. When every cost
 /// is infinite (goal cut off in the grid, or no roadmap route) it falls back to the Euclidean

@@ -18,6 +18,8 @@
 #include <fmt/format.h>
 
 #include "learned/learned_policy.hpp"
+#include "learned/planner_inputs.hpp"
+#include "optimistic/geodesic_cost.hpp"
 #include "pegnav/config/config.hpp"
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
@@ -41,27 +43,41 @@ class LearnerPolicy {
     static auto fields() { return std::tuple{}; }
   };
   struct Decision {
-    std::shared_ptr<const PolicyInput> state;
+    std::shared_ptr<const PolicyInput> state;  ///< as the network read it
     std::size_t action = 0;
     double travelled = 0.0;
+    Point2 robot{};
   };
 
   explicit LearnerPolicy(const Params&) {}
-  LearnerPolicy(const SacAgent* agent, bool greedy, std::vector<Decision>* log)
-      : agent_(agent), greedy_(greedy), log_(log) {}
+  LearnerPolicy(const SacAgent* agent, bool greedy, std::vector<Decision>* log,
+                learned::PlannerInputs* planner)
+      : agent_(agent), greedy_(greedy), log_(log), planner_(planner) {}
 
   Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
-    const std::size_t a = policies::choose_action(agent_->probabilities(in), greedy_, rng_);
-    log_->push_back({std::make_shared<const PolicyInput>(in), a,
-                     ctx.state ? ctx.state->travelled : 0.0});
+    if (!ctx.state) return make_error(Errc::internal, "trainer: no navigation state");
+    std::shared_ptr<const PolicyInput> s;
+    if (planner_) {
+      auto full = planner_->augment(in, *ctx.state);
+      if (!full) return std::move(full).error();
+      s = std::make_shared<const PolicyInput>(std::move(*full));
+    } else {
+      s = std::make_shared<const PolicyInput>(in);
+    }
+    const std::size_t a = policies::choose_action(agent_->probabilities(*s), greedy_, rng_);
+    log_->push_back({std::move(s), a, ctx.state->travelled, ctx.state->robot.position()});
     return a;
   }
-  void reset(std::uint64_t seed) { rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL); }
+  void reset(std::uint64_t seed) {
+    rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL);
+    if (planner_) planner_->reset();
+  }
 
  private:
   const SacAgent* agent_ = nullptr;
   bool greedy_ = false;
   std::vector<Decision>* log_ = nullptr;
+  learned::PlannerInputs* planner_ = nullptr;
   std::mt19937_64 rng_;
 };
 static_assert(FrontierPolicy<LearnerPolicy>);
@@ -81,8 +97,9 @@ struct Rollout {
 /// Rewards of an episode's decisions (see trainer.hpp). A decision's execution lasts until the
 /// next decision (or the end); the last one collects r_arrival on success. When the episode did
 /// not reach the goal, the last decision has no successor to bootstrap from and is dropped.
+/// `potential` (empty: no shaping) holds Phi at each decision; Phi is 0 at the goal.
 Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision>& log,
-                       const TrainParams& tp) {
+                       const std::vector<double>& potential, const TrainParams& tp) {
   Rollout out;
   for (std::size_t i = 0; i < log.size(); ++i) {
     const bool last = i + 1 == log.size();
@@ -95,6 +112,7 @@ Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision
     t.state = log[i].state;
     t.action = log[i].action;
     t.reward = r;
+    if (!potential.empty()) t.reward += tp.gamma * (last ? 0.0 : potential[i + 1]) - potential[i];
     t.done = last && result.success;
     if (!last) t.next = log[i + 1].state;
     out.transitions.push_back(std::move(t));
@@ -108,6 +126,8 @@ Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision
 struct Worker {
   Pipeline pipeline;
   std::vector<LearnerPolicy::Decision> log;
+  std::unique_ptr<learned::PlannerInputs> planner;  ///< when the network reads them
+  policies::GoalFieldCache truth;                   ///< for the geodesic shaping
 
   static Result<Worker> make(const NavigatorConfig& cfg, const Registry& reg) {
     ComposeOptions co;
@@ -119,15 +139,32 @@ struct Worker {
     return w;
   }
 
+  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown).
+  std::vector<double> potentials(const Scenario& s, const TrainParams& tp) {
+    if (tp.shaping != "geodesic" || s.goals.empty()) return {};
+    constexpr double clearance = 0.25;
+    const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
+    const double search = clearance + 1.5 * s.ground_truth.resolution();
+    std::vector<double> phi;
+    for (const auto& d : log) {
+      const double g = policies::field_distance(f, truth.grid(), d.robot, search);
+      phi.push_back(std::isfinite(g) ? tp.w_path * g : 0.0);
+    }
+    return phi;
+  }
+
   Result<Rollout> run(const SacAgent& agent, const Task& task, bool greedy,
                       const TrainParams& tp) {
     log.clear();
-    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(LearnerPolicy(&agent, greedy, &log));
+    if (agent.network().planner_inputs && !planner)
+      planner = std::make_unique<learned::PlannerInputs>();
+    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
+        LearnerPolicy(&agent, greedy, &log, agent.network().planner_inputs ? planner.get() : nullptr));
     pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
         adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
     pipeline.frontier_policy_info.name = "learned (training)";
     pipeline.frontier_policy_info.kind = PluginKind::frontier_policy;
-    pipeline.frontier_policy_info.capabilities = capability::learned;
+    pipeline.frontier_policy_info.capabilities = policies::LearnedPolicy::capabilities;
     EpisodeRequest req;
     req.seed = task.seed;
     req.map_path = task.map_path;
@@ -138,7 +175,8 @@ struct Worker {
     r.seed = task.seed;
     if (r.status == EpisodeStatus::error)
       return make_error(Errc::failed, task.map + ": episode error: " + r.reason);
-    return to_transitions(std::move(r), log, tp);
+    const auto phi = potentials(*scenario, tp);
+    return to_transitions(std::move(r), log, phi, tp);
   }
 };
 

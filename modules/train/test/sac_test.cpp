@@ -1,12 +1,13 @@
 // Discrete SAC on tiny MDPs with known optimal actions: a contextual bandit (the rewarded
 // frontier is the one with the smallest goal-distance feature, wherever it sits in the action
 // list) and a two-step chain where only bootstrapping through the critics finds the optimum.
-#include <catch2/catch.hpp>
-
 #include <random>
 
 #include "pegnav/train/replay.hpp"
 #include "pegnav/train/sac.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
 
 using namespace pegnav;
 using namespace pegnav::train;

@@ -1,15 +1,19 @@
 // pegnav train end to end on generated maps: a short run writes its files, --resume continues
 // it, and bad runs are refused with messages naming the cause.
-#include <catch2/catch.hpp>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "built_plugins.hpp"
 #include "learned/network.hpp"
 #include "pegnav/train/trainer.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
 
 using namespace pegnav;
 using namespace pegnav::train;
@@ -117,6 +121,38 @@ TEST_CASE("train: a short run writes checkpoints, model, curves; --resume contin
   }
 }
 
+TEST_CASE("train: planner inputs and geodesic shaping", "[train][trainer]") {
+  Dir d("shaped");
+  TrainOptions o;
+  o.config = write_config(d.path, "  planner_inputs: 1\n  shaping: geodesic\n");
+  o.out = d.path / "run";
+  o.episodes = 4;
+  o.seed = 5;
+  o.progress = false;
+  auto r = run_training(o, testing::built_plugins());
+  REQUIRE(r.ok());
+  CHECK(r->progress.updates > 0);
+  auto actor = learned::load_actor((o.out / run_files::model).string());
+  REQUIRE(actor.ok());
+  CHECK((*actor)->config.planner_inputs == 1);
+  CHECK((*actor)->config.features == feature::count + learned::planner_feature_count);
+  // curves.csv logs the paper's reward, not the shaped one: r_arrival * success + w * metres.
+  std::ifstream in(o.out / run_files::curves_csv);
+  std::string line;
+  std::getline(in, line);
+  int n = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 12);
+    const double expected = 10.0 * std::stod(f[6]) - 0.05 * std::stod(f[7]);
+    CHECK(std::stod(f[3]) == Approx(expected).margin(2e-3));
+    ++n;
+  }
+  CHECK(n == 4);
+}
+
 TEST_CASE("train: bad runs are refused", "[train][trainer]") {
   Dir d("bad");
   TrainOptions o;
@@ -141,6 +177,12 @@ TEST_CASE("train: bad runs are refused", "[train][trainer]") {
     auto r = run_training(o, testing::built_plugins());
     REQUIRE_FALSE(r.ok());
     CHECK_THAT(r.error().message, Catch::Contains("multiple of heads"));
+  }
+  SECTION("unknown shaping") {
+    o.config = write_config(d.path, "  shaping: magic\n");
+    auto r = run_training(o, testing::built_plugins());
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error().message, Catch::Contains("shaping") && Catch::Contains("magic"));
   }
   SECTION("holdout larger than the maps folder") {
     fs::create_directories(d.path / "maps");

@@ -11,6 +11,9 @@
 
 namespace pegnav::learned {
 
+/// Columns the planner inputs append (learned/planner_inputs.hpp).
+inline constexpr std::int64_t planner_feature_count = 4;
+
 /// Network sizes. Stored in every weights file, so a file rebuilds the network it was made by.
 struct NetworkConfig {
   std::int64_t embedding = 64;       ///< node embedding width
@@ -20,6 +23,9 @@ struct NetworkConfig {
   std::int64_t frontier_layers = 1;  ///< frontier encoder layers (self-attention among actions)
   std::int64_t hops = 7;             ///< receptive field of the node encoder (edges)
   std::int64_t features = feature::count;  ///< input feature columns used
+  /// 1: the policy appends the planner columns (learned/planner_inputs.hpp) before the
+  /// network reads its `features` columns; 0: the paper's inputs only.
+  std::int64_t planner_inputs = 0;
 
   static auto fields() {
     using C = NetworkConfig;
@@ -34,9 +40,19 @@ struct NetworkConfig {
               "frontier encoder layers (self-attention among the action nodes)")
             .in(0, 16),
         param("hops", &C::hops, "receptive field of the node encoder (edges)").in(1, 64),
-        param("features", &C::features, "input feature columns used").in(1, 64)};
+        param("features", &C::features, "input feature columns used").in(1, 64),
+        param("planner_inputs", &C::planner_inputs,
+              "1: append the planner columns (roadmap distance, optimistic geodesic, excess, unknown "
+              "part)")
+            .in(0, 1)};
   }
   Result<void> validate() const {
+    const std::int64_t available = feature::count + (planner_inputs ? planner_feature_count : 0);
+    if (features > available)
+      return make_error(Errc::invalid_input,
+                        "features (" + std::to_string(features) + ") exceeds the " +
+                            std::to_string(available) + " input columns" +
+                            (planner_inputs ? "" : " (planner_inputs is 0)"));
     if (embedding % heads != 0)
       return make_error(Errc::invalid_input,
                         "embedding (" + std::to_string(embedding) +

@@ -2,7 +2,8 @@
 /// The learned frontier policy (paper, section V): the graph-attention actor trained by
 /// `pegnav train`, run on the policy graph. Greedy (argmax) or stochastic (sampled from the
 /// actor's distribution, seeded by the episode seed) selection. The weights file describes the
-/// network it was made by; missing, corrupt or shape-mismatched files are refused at creation.
+/// network it was made by, including whether it reads the planner inputs (then select() appends
+/// them from the navigation state's belief, learned/planner_inputs.hpp); missing, corrupt or shape-mismatched files are refused at creation.
 ///
 /// This header does not include torch (the network lives behind a pointer).
 
@@ -20,7 +21,8 @@ namespace pegnav::policies {
 class LearnedPolicy {
  public:
   using concept_tag = frontier_policy_tag;
-  static constexpr std::uint64_t capabilities = capability::learned | capability::needs_frontiers;
+  static constexpr std::uint64_t capabilities =
+      capability::learned | capability::needs_frontiers | capability::needs_belief_map;
 
   struct Params {
     /// Weights file; empty: the model shipped with pegnav (lib/pegnav/models/learned.pt next
@@ -49,8 +51,11 @@ class LearnedPolicy {
   Result<std::size_t> select(const PolicyInput& input, const PolicyContext& context);
   void reset(std::uint64_t seed);
 
-  /// The actor's probabilities over `input.action_indices` (for tests and tools).
+  /// The actor's probabilities over `input.action_indices` (for tests and tools). `input`
+  /// must carry the columns the network reads (with planner inputs: already appended).
   std::vector<double> probabilities(const PolicyInput& input) const;
+  /// Whether the model reads the planner inputs (select() appends them).
+  bool reads_planner_inputs() const;
   /// The weights file in use.
   const std::string& weights_file() const;
 

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 
 #include "learned/network.hpp"
+#include "learned/planner_inputs.hpp"
 
 namespace pegnav::policies {
 
@@ -18,6 +20,7 @@ struct LearnedPolicy::Impl {
   std::string file;
   bool greedy = true;
   std::mt19937_64 rng;
+  std::optional<learned::PlannerInputs> planner;  ///< when the model reads the planner inputs
 };
 
 void tune_allocator_for_torch() {
@@ -55,6 +58,7 @@ LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
   if (!actor) throw ErrorException(make_error(Errc::invalid_input,
                                               "learned policy: " + actor.error().message));
   impl_->actor = *actor;
+  if (impl_->actor->config.planner_inputs) impl_->planner.emplace();
 }
 
 LearnedPolicy::LearnedPolicy(LearnedPolicy&&) noexcept = default;
@@ -71,11 +75,20 @@ std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const
   return learned::action_probabilities(impl_->actor, input);
 }
 
-Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext&) {
-  return choose_action(probabilities(input), impl_->greedy, impl_->rng);
+Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext& ctx) {
+  if (!impl_->planner) return choose_action(probabilities(input), impl_->greedy, impl_->rng);
+  if (!ctx.state) return make_error(Errc::internal, "learned policy: no navigation state");
+  auto full = impl_->planner->augment(input, *ctx.state);
+  if (!full) return std::move(full).error();
+  return choose_action(probabilities(*full), impl_->greedy, impl_->rng);
 }
 
-void LearnedPolicy::reset(std::uint64_t seed) { impl_->rng.seed(seed); }
+void LearnedPolicy::reset(std::uint64_t seed) {
+  impl_->rng.seed(seed);
+  if (impl_->planner) impl_->planner->reset();
+}
+
+bool LearnedPolicy::reads_planner_inputs() const { return impl_->planner.has_value(); }
 
 const std::string& LearnedPolicy::weights_file() const { return impl_->file; }
 

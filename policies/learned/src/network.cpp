@@ -310,7 +310,8 @@ Result<void> read_module(torch::serialize::InputArchive& archive, const std::str
 void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig& c) {
   archive.write(format_key, c10::IValue(std::string(weights_format)));
   archive.write(config_key, torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
-                                           c.frontier_layers, c.hops, c.features},
+                                           c.frontier_layers, c.hops, c.features,
+                                           c.planner_inputs},
                                           torch::kInt64));
 }
 
@@ -323,7 +324,8 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
                                                   "(format tag '" +
                                                   std::string(weights_format) + "' missing)");
   torch::Tensor t;
-  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) != 7 ||
+  // 7 entries: files written before planner_inputs existed (planner_inputs 0).
+  if (!archive.try_read(config_key, t) || t.dim() != 1 || (t.size(0) != 7 && t.size(0) != 8) ||
       t.scalar_type() != torch::kInt64)
     return make_error(Errc::invalid_input, file + ": the network config record is missing or "
                                                   "malformed");
@@ -331,12 +333,13 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
   // validate().
   static constexpr const char* names[] = {"embedding",       "heads", "gat_layers",
                                           "encoder_layers",  "frontier_layers", "hops",
-                                          "features"};
+                                          "features",        "planner_inputs"};
   const auto v = t.accessor<std::int64_t, 1>();
   ParamBlock block;
   block.path = "network_config";
   block.file = file;
-  for (int i = 0; i < 7; ++i) block.values[names[i]] = ParamValue{std::to_string(v[i]), file, 0};
+  for (std::int64_t i = 0; i < t.size(0); ++i)
+    block.values[names[i]] = ParamValue{std::to_string(v[i]), file, 0};
   auto c = parse_params<NetworkConfig>(block);
   if (!c)
     return make_error(Errc::invalid_input,

@@ -1,6 +1,4 @@
 // The learned plugin type: selection modes, seeding, and refusals at creation.
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -9,6 +7,9 @@
 #include "learned/learned_policy.hpp"
 #include "learned/network.hpp"
 #include "pegnav/core/plugin.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
 
 using namespace pegnav;
 using namespace pegnav::policies;

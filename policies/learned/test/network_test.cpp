@@ -1,13 +1,14 @@
 // The graph network: shapes and masks, padding invariance, gradients against finite
 // differences, and weights files (round trip and every refusal).
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
 #include "graphs.hpp"
 #include "learned/network.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
 
 using namespace pegnav;
 using namespace pegnav::learned;

@@ -6,47 +6,11 @@
 
 #include "nearest_to_goal/nearest_to_goal.hpp"
 #include "optimistic/optimistic.hpp"
+#include "optimistic/test/wall_world.hpp"
 
 using namespace pegnav;
 using namespace pegnav::policies;
-
-namespace {
-
-/// Belief 30 x 20 m at 0.2 m: known free left of a known wall at x in [15, 15.4] that spans
-/// y in [0, 17]; everything right of it unknown. Robot (5, 10), goal (25, 10).
-/// Frontier A (13, 10) faces the wall (Euclidean-best); frontier B (13, 18.5) faces the gap.
-struct WallWorld {
-  OccupancyGrid belief{150, 100, 0.2, {}, Cell::unknown};
-  Roadmap roadmap;
-  NavState state;
-  PolicyInput in;
-  WallWorld() {
-    for (int y = 0; y < belief.height(); ++y)
-      for (int x = 0; x < belief.width(); ++x) {
-        const Point2 c = belief.center({x, y});
-        if (c.x < 15.0) belief.set({x, y}, Cell::free);
-        if (c.x > 15.0 && c.x < 15.4 && c.y < 17.0) belief.set({x, y}, Cell::occupied);
-      }
-    const auto r = add_node(roadmap, {5, 10}, NodeCategory::robot);
-    const auto a = add_node(roadmap, {13, 10}, NodeCategory::frontier);
-    const auto b = add_node(roadmap, {13, 18.5}, NodeCategory::frontier);
-    connect(roadmap, r, a);
-    connect(roadmap, r, b);
-    state.roadmap = &roadmap;
-    state.belief = &belief;
-    state.robot = {5, 10, 0};
-    state.robot_vertex = r;
-    state.goal = {25, 10};
-    in.positions = {{5, 10}, {13, 10}, {13, 18.5}};
-    in.vertices = {r, a, b};
-    in.features = FeatureMatrix::Zero(3, feature::count);
-    in.edges = {{0, 1}, {0, 2}};
-    in.robot_index = 0;
-    in.action_indices = {1, 2};
-  }
-};
-
-}  // namespace
+using pegnav::policies::test::WallWorld;
 
 TEST_CASE("optimistic prefers the frontier whose optimistic path is shorter",
           "[control][optimistic]") {

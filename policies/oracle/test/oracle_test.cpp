@@ -6,6 +6,7 @@
 #include "nearest_to_goal/nearest_to_goal.hpp"
 #include "optimistic/optimistic.hpp"
 #include "oracle/oracle.hpp"
+#include "optimistic/test/wall_world.hpp"
 #include "utility/utility.hpp"
 
 using namespace pegnav;
@@ -23,12 +24,9 @@ struct Box {
 /// goes north, east along the top and down to the goal. The belief knows only the box
 /// x in [1, 13], y in [5, 15] (copied from the truth), the rest is unknown.
 /// Frontier A (12.6, 10) is the dead-end corridor's entrance, B (5, 14.6) the way north.
-struct DeadEnd {
+struct DeadEnd : test::TwoFrontiers {
   Scenario truth;
   OccupancyGrid belief{150, 100, 0.2, {}, Cell::unknown};
-  Roadmap roadmap;
-  NavState state;
-  PolicyInput in;
   DeadEnd() {
     truth.ground_truth = OccupancyGrid(150, 100, 0.2, {}, Cell::occupied);
     const std::vector<Box> free = {
@@ -42,22 +40,7 @@ struct DeadEnd {
         if (Box{1, 5, 13, 15}.holds(c)) belief.set({x, y}, g.at(CellIndex{x, y}));
       }
     truth.goals = {{25, 10}};
-    const auto r = add_node(roadmap, {5, 10}, NodeCategory::robot);
-    const auto a = add_node(roadmap, {12.6, 10}, NodeCategory::frontier);
-    const auto b = add_node(roadmap, {5, 14.6}, NodeCategory::frontier);
-    connect(roadmap, r, a);
-    connect(roadmap, r, b);
-    state.roadmap = &roadmap;
-    state.belief = &belief;
-    state.robot = {5, 10, 0};
-    state.robot_vertex = r;
-    state.goal = {25, 10};
-    in.positions = {{5, 10}, {12.6, 10}, {5, 14.6}};
-    in.vertices = {r, a, b};
-    in.features = FeatureMatrix::Zero(3, feature::count);
-    in.edges = {{0, 1}, {0, 2}};
-    in.robot_index = 0;
-    in.action_indices = {1, 2};
+    build(&belief, {5, 10}, {12.6, 10}, {5, 14.6}, {25, 10});
   }
 };
 

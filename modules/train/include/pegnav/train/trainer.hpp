@@ -5,7 +5,11 @@
 ///
 /// Reward of a decision (paper, section V-A): R = R_g + R_p with R_g = r_arrival when the goal
 /// is reached while the decision is executed, R_p = w_path * (metres driven meanwhile), w < 0.
-/// No other shaping.
+/// Optional shaping (`training.shaping: geodesic`): the potential-based term
+/// gamma * Phi(s') - Phi(s) with Phi(s) = w_path * (true geodesic distance from the robot to
+/// the goal), computed by the trainer from the simulator's ground truth (the policy never sees
+/// it). Potential-based shaping leaves the optimal policy unchanged (Ng et al., 1999); the
+/// logged episode reward (curves.csv) is always the unshaped R.
 
 #include <cstdint>
 #include <filesystem>
@@ -39,12 +43,13 @@ struct TrainParams {
   // Reward.
   double r_arrival = 10.0;
   double w_path = -0.05;
+  std::string shaping = "none";
   // SAC.
   double gamma = 0.99, tau = 0.005, lr_actor = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
   double initial_alpha = 0.05, target_entropy_ratio = 0.3;
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
-               frontier_layers = 1, hops = 7;
+               frontier_layers = 1, hops = 7, planner_inputs = 0;
 
   static auto fields() {
     using P = TrainParams;
@@ -72,6 +77,10 @@ struct TrainParams {
             .in(0, 1e9),
         param("r_arrival", &P::r_arrival, "reward for reaching the goal").in(0.0, 1e6),
         param("w_path", &P::w_path, "reward per metre driven (negative)").in(-1e3, 0.0),
+        param("shaping", &P::shaping,
+              "none: the paper's reward; geodesic: plus potential-based shaping with the true "
+              "geodesic distance to the goal")
+            .one_of({"none", "geodesic"}),
         param("gamma", &P::gamma, "discount per decision").in(0.0, 1.0),
         param("tau", &P::tau, "target critic averaging rate").in(0.0, 1.0),
         param("lr_actor", &P::lr_actor, "actor learning rate").in(0.0, 1.0),
@@ -86,7 +95,10 @@ struct TrainParams {
         param("gat_layers", &P::gat_layers, "GAT layers").in(0, 16),
         param("encoder_layers", &P::encoder_layers, "node encoder layers").in(0, 16),
         param("frontier_layers", &P::frontier_layers, "frontier encoder layers").in(0, 16),
-        param("hops", &P::hops, "node encoder receptive field (edges)").in(1, 64)};
+        param("hops", &P::hops, "node encoder receptive field (edges)").in(1, 64),
+        param("planner_inputs", &P::planner_inputs,
+              "1: the network also reads the planner columns (learned/planner_inputs.hpp)")
+            .in(0, 1)};
   }
   Result<void> validate() const { return network().validate(); }
   learned::NetworkConfig network() const {
@@ -97,6 +109,8 @@ struct TrainParams {
     c.encoder_layers = encoder_layers;
     c.frontier_layers = frontier_layers;
     c.hops = hops;
+    c.planner_inputs = planner_inputs;
+    c.features = feature::count + (planner_inputs ? learned::planner_feature_count : 0);
     return c;
   }
   SacParams sac() const {

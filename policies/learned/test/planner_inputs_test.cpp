@@ -1,0 +1,144 @@
+// The planner inputs of the learned policy: the appended columns, their agreement with the
+// optimistic planner, and a learned model that reads them.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "learned/learned_policy.hpp"
+#include "learned/network.hpp"
+#include "learned/planner_inputs.hpp"
+#include "optimistic/optimistic.hpp"
+#include "optimistic/test/wall_world.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
+
+using namespace pegnav;
+using namespace pegnav::learned;
+using pegnav::policies::test::WallWorld;
+namespace fs = std::filesystem;
+
+TEST_CASE("planner inputs append the optimistic planner's costs", "[learned][planner]") {
+  WallWorld w;
+  w.in.features.col(feature::goal_angle).setConstant(0.25f);
+  PlannerInputs planner;
+  auto out = planner.augment(w.in, w.state);
+  REQUIRE(out.ok());
+  const FeatureMatrix& f = out->features;
+  REQUIRE(f.rows() == 3);
+  REQUIRE(f.cols() == feature::count + planner_feature_count);
+  CHECK((f.leftCols(feature::count).array() == w.in.features.array()).all());
+  CHECK(f.minCoeff() >= -1.0f);
+  CHECK(f.maxCoeff() <= 1.0f);
+  CHECK(planner.field_computations() >= 1);
+  const int to_node = feature::count, to_goal = feature::count + 1, excess = feature::count + 2;
+  // The robot node is 0 m from the robot.
+  CHECK(f(0, to_node) == Approx(-1.0f));
+  // Frontier A (8 m away by road) is nearer the robot than B (sqrt(64 + 72.25) m)...
+  CHECK(f(1, to_node) == Approx(2.0 * 8.0 / 160.0 - 1.0).margin(1e-4));
+  CHECK(f(1, to_node) < f(2, to_node));
+  // ...but behind the wall: its optimistic geodesic to the goal is longer, and B, the optimistic
+  // planner's choice, is the one without excess.
+  CHECK(f(1, to_goal) > f(2, to_goal));
+  CHECK(f(2, excess) == Approx(-1.0f));
+  CHECK(f(1, excess) > -1.0f);
+  // Every route to the goal ends in the unknown right of the wall: the unknown part of the
+  // optimistic path is positive and never more than the whole path.
+  const int unknown = feature::count + 3;
+  for (int i = 0; i < 3; ++i) {
+    CHECK(f(i, unknown) > -1.0f);
+    CHECK(f(i, unknown) <= f(i, to_goal) + 1e-4f);
+  }
+  // The robot's route leaves the known part at the wall's end (15.4, ~17.5) and runs about
+  // 12 m through the unknown to the goal (25, 10).
+  CHECK((f(0, unknown) + 1.0f) * 80.0f == Approx(12.2).margin(1.5));
+  policies::Optimistic opt(policies::Optimistic::Params{});
+  const PolicyContext ctx{&w.state, nullptr};
+  auto o = opt.select(w.in, ctx);
+  REQUIRE(o.ok());
+  CHECK(w.in.action_indices[*o] == 2);
+}
+
+TEST_CASE("planner inputs: a known route has no unknown part", "[learned][planner]") {
+  WallWorld w;
+  for (Cell& c : w.belief.cells())
+    if (c == Cell::unknown) c = Cell::free;
+  PlannerInputs planner;
+  auto out = planner.augment(w.in, w.state);
+  REQUIRE(out.ok());
+  CHECK((out->features.col(feature::count + 3).array() == -1.0f).all());
+}
+
+TEST_CASE("planner inputs refuse a state without a belief", "[learned][planner]") {
+  WallWorld w;
+  w.state.belief = nullptr;
+  PlannerInputs planner;
+  auto out = planner.augment(w.in, w.state);
+  REQUIRE_FALSE(out.ok());
+  CHECK(out.error().code == Errc::invalid_input);
+  CHECK_THAT(out.error().message, Catch::Contains("belief"));
+}
+
+TEST_CASE("network config: the planner columns must be switched on to be read",
+          "[learned][planner]") {
+  NetworkConfig c;
+  c.features = feature::count + planner_feature_count;
+  CHECK_FALSE(c.validate().ok());
+  c.planner_inputs = 1;
+  CHECK(c.validate().ok());
+  c.features += 1;
+  CHECK_FALSE(c.validate().ok());
+}
+
+TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]") {
+  const fs::path dir = fs::temp_directory_path() / ("pegnav_pi_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  NetworkConfig c;
+  c.embedding = 16;
+  c.heads = 2;
+  c.planner_inputs = 1;
+  c.features = feature::count + planner_feature_count;
+  torch::manual_seed(5);
+  REQUIRE(save_actor(Actor(c), (dir / "pi.pt").string()).ok());
+  policies::LearnedPolicy::Params p;
+  p.weights = (dir / "pi.pt").string();
+  policies::LearnedPolicy policy(p);
+  CHECK(policy.reads_planner_inputs());
+  WallWorld w;
+  // The bare graph lacks the columns; select() adds them from the state.
+  auto no_state = policy.select(w.in, PolicyContext{});
+  REQUIRE_FALSE(no_state.ok());
+  auto a = policy.select(w.in, PolicyContext{&w.state, nullptr});
+  REQUIRE(a.ok());
+  PlannerInputs planner;
+  auto full = planner.augment(w.in, w.state);
+  REQUIRE(full.ok());
+  const auto probs = policy.probabilities(*full);
+  CHECK(*a == static_cast<std::size_t>(std::max_element(probs.begin(), probs.end()) -
+                                       probs.begin()));
+  // A paper-inputs model reads the graph as it comes.
+  REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir / "paper.pt").string()).ok());
+  p.weights = (dir / "paper.pt").string();
+  CHECK_FALSE(policies::LearnedPolicy(p).reads_planner_inputs());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("weights files without the planner_inputs entry still load", "[learned][planner]") {
+  // Files written before planner_inputs existed have a 7-entry config record.
+  const fs::path dir = fs::temp_directory_path() / ("pegnav_pi7_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const NetworkConfig c{16, 2};
+  Actor actor(c);
+  torch::serialize::OutputArchive old;
+  old.write("format", c10::IValue(std::string(weights_format)));
+  old.write("network_config", torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
+                                             c.frontier_layers, c.hops, c.features},
+                                            torch::kInt64));
+  write_module(old, "actor", *actor);
+  old.save_to((dir / "old.pt").string());
+  auto loaded = load_actor((dir / "old.pt").string());
+  REQUIRE(loaded.ok());
+  CHECK((*loaded)->config == c);
+  CHECK((*loaded)->config.planner_inputs == 0);
+  fs::remove_all(dir);
+}
