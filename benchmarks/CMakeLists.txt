@@ -15,7 +15,7 @@ pegnav_warnings(pegnav_bench)
 # The learned policy's suite links LibTorch, so it is its own executable.
 if(PEGNAV_WITH_TORCH)
   add_executable(pegnav_learned_bench learned/learned_bench.cpp)
-  target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train benchmark::benchmark)
+  target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train pegnav::mapgen benchmark::benchmark)
   pegnav_warnings(pegnav_learned_bench)
 endif()
 if(TARGET pegnav_learned_bench)

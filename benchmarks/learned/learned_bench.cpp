@@ -1,6 +1,7 @@
 // The learned policy's costs (LibTorch; a separate executable so that pegnav_bench does not
-// load torch), with the shipped model's network sizes: one greedy decision (batching + actor
-// forward + argmax) at policy-graph sizes 20 / 100 / 500, and one SAC update (batch 32, the
+// load torch), with the shipped model's network sizes: one greedy network decision (batching +
+// actor forward + argmax) at policy-graph sizes 20 / 100 / 500, the planner inputs (geodesic
+// field + per-node costs) on a generated complex dungeon, and one SAC update (batch 32, the
 // training config's) at typical graph sizes. Second argument: LibTorch intra-op threads.
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,8 @@
 
 #include "learned/learned_policy.hpp"
 #include "learned/network.hpp"
+#include "learned/planner_inputs.hpp"
+#include "pegnav/mapgen/generator.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/train/sac.hpp"
 
@@ -17,14 +20,15 @@ using namespace pegnav;
 
 /// A path-extended-like graph: `n` nodes, a path of 3/4 of them (robot first), the rest
 /// frontiers hanging off random path nodes.
-std::shared_ptr<PolicyInput> graph(int n, std::uint64_t seed) {
+/// `features` columns (the model's).
+std::shared_ptr<PolicyInput> graph(int n, std::uint64_t seed, std::int64_t features) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   auto in = std::make_shared<PolicyInput>();
   const int path = std::max(1, 3 * n / 4);
-  in->features = FeatureMatrix(n, feature::count);
+  in->features = FeatureMatrix(n, features);
   for (int i = 0; i < n; ++i) {
-    for (int f = 0; f < feature::count; ++f) in->features(i, f) = u(rng);
+    for (Eigen::Index f = 0; f < features; ++f) in->features(i, f) = u(rng);
     in->positions.push_back({static_cast<double>(i), 0.0});
     in->vertices.push_back(static_cast<RoadmapVertex>(i));
   }
@@ -51,7 +55,7 @@ void BM_learned_decision(benchmark::State& st) {
   torch::set_num_threads(static_cast<int>(st.range(1)));
   learned::Actor actor = shipped();
   actor->eval();
-  const auto g = graph(static_cast<int>(st.range(0)), 1);
+  const auto g = graph(static_cast<int>(st.range(0)), 1, actor->config.features);
   const PolicyInput* gs[] = {g.get()};
   for (auto _ : st) {
     c10::InferenceMode guard;
@@ -65,6 +69,54 @@ BENCHMARK(BM_learned_decision)
     ->Args({20, 1})->Args({100, 1})->Args({500, 1})->Args({100, 2})
     ->Unit(benchmark::kMillisecond);
 
+/// Planner inputs of a 100-node graph on generated complex dungeon 7: the belief knows the
+/// ground truth within 15 m of the start (unknown elsewhere, so the optimistic field changes
+/// with every decision and is computed each time, as in an episode); the nodes sit on known
+/// free cells, a path of 3/4 of them with the rest as frontiers.
+void BM_planner_inputs(benchmark::State& st) {
+  auto sc = generate_dungeon(Difficulty::complex, 7);
+  if (!sc) {
+    st.SkipWithError(sc.error().message.c_str());
+    return;
+  }
+  OccupancyGrid belief = sc->ground_truth;
+  const Point2 start = sc->start.position();
+  std::vector<Point2> known_free;
+  for (int y = 0; y < belief.height(); ++y)
+    for (int x = 0; x < belief.width(); ++x) {
+      const Point2 c = belief.center({x, y});
+      if (distance(c, start) > 15.0)
+        belief.set({x, y}, Cell::unknown);
+      else if (belief.at(CellIndex{x, y}) == Cell::free)
+        known_free.push_back(c);
+    }
+  const int n = 100;
+  auto in = graph(n, 3, feature::count);
+  Roadmap roadmap;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::size_t> pick(0, known_free.size() - 1);
+  for (int i = 0; i < n; ++i) {
+    in->positions[static_cast<std::size_t>(i)] = i == 0 ? start : known_free[pick(rng)];
+    in->vertices[static_cast<std::size_t>(i)] =
+        add_node(roadmap, in->positions[static_cast<std::size_t>(i)]);
+  }
+  for (const auto& e : in->edges)
+    connect(roadmap, static_cast<RoadmapVertex>(e[0]), static_cast<RoadmapVertex>(e[1]));
+  NavState state;
+  state.roadmap = &roadmap;
+  state.belief = &belief;
+  state.robot = sc->start;
+  state.robot_vertex = 0;
+  state.goal = sc->goals.front();
+  learned::PlannerInputs planner;
+  for (auto _ : st) {
+    planner.reset();  // a new belief each decision
+    benchmark::DoNotOptimize(planner.augment(*in, state));
+  }
+  st.counters["cells"] = static_cast<double>(belief.width()) * belief.height();
+}
+BENCHMARK(BM_planner_inputs)->Unit(benchmark::kMillisecond);
+
 void BM_sac_update(benchmark::State& st) {
   policies::tune_allocator_for_torch();
   train::set_torch_threads(static_cast<int>(st.range(1)));
@@ -74,7 +126,8 @@ void BM_sac_update(benchmark::State& st) {
   std::uniform_int_distribution<int> size(static_cast<int>(st.range(0)) / 2,
                                           3 * static_cast<int>(st.range(0)) / 2);
   for (int i = 0; i < 512; ++i) {
-    auto s = graph(size(rng), rng()), n = graph(size(rng), rng());
+    const std::int64_t f = agent.network().features;
+    auto s = graph(size(rng), rng(), f), n = graph(size(rng), rng(), f);
     replay.push({s, 0, -0.1, n, i % 20 == 0});
   }
   for (auto _ : st) benchmark::DoNotOptimize(agent.update(replay.sample(32, rng)));

@@ -30,6 +30,7 @@ class LearnedPolicy {
     std::string weights;
     std::string selection = "greedy";
     std::int64_t threads = 1;
+    double decision_interval = 0.0;
     static auto fields() {
       return std::tuple{
           param("weights", &Params::weights,
@@ -38,7 +39,11 @@ class LearnedPolicy {
                 "greedy: the most probable frontier; stochastic: sample the actor's distribution")
               .one_of({"greedy", "stochastic"}),
           param("threads", &Params::threads, "LibTorch intra-op threads for inference")
-              .in(1, 64)};
+              .in(1, 64),
+          param("decision_interval", &Params::decision_interval,
+                "metres driven before a new choice replaces the previous waypoint while that "
+                "is still a frontier (0: choose anew at every call)")
+              .in(0.0, 1e4)};
     }
   };
 

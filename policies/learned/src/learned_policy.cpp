@@ -21,6 +21,9 @@ struct LearnedPolicy::Impl {
   bool greedy = true;
   std::mt19937_64 rng;
   std::optional<learned::PlannerInputs> planner;  ///< when the model reads the planner inputs
+  double interval = 0.0;
+  RoadmapVertex target = no_vertex;  ///< the waypoint chosen last (decision_interval > 0)
+  double chosen_at = 0.0;            ///< odometry when it was chosen
 };
 
 void tune_allocator_for_torch() {
@@ -49,6 +52,7 @@ LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
   torch::set_num_threads(static_cast<int>(p.threads));
   impl_->file = p.weights.empty() ? shipped_weights_path(this_library()) : p.weights;
   impl_->greedy = p.selection == "greedy";
+  impl_->interval = p.decision_interval;
   if (!fs::exists(impl_->file))
     throw ErrorException(make_error(
         Errc::invalid_input,
@@ -76,15 +80,34 @@ std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const
 }
 
 Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext& ctx) {
-  if (!impl_->planner) return choose_action(probabilities(input), impl_->greedy, impl_->rng);
-  if (!ctx.state) return make_error(Errc::internal, "learned policy: no navigation state");
-  auto full = impl_->planner->augment(input, *ctx.state);
-  if (!full) return std::move(full).error();
-  return choose_action(probabilities(*full), impl_->greedy, impl_->rng);
+  Impl& m = *impl_;
+  // Keep the previous waypoint until decision_interval metres are driven (the cadence the
+  // policy was trained at), as long as it is still an action node.
+  if (m.interval > 0.0 && ctx.state && m.target != no_vertex &&
+      ctx.state->travelled - m.chosen_at < m.interval)
+    for (std::size_t a = 0; a < input.action_indices.size(); ++a) {
+      const auto node = static_cast<std::size_t>(input.action_indices[a]);
+      if (node < input.vertices.size() && input.vertices[node] == m.target) return a;
+    }
+  std::size_t a = 0;
+  if (!m.planner) {
+    a = choose_action(probabilities(input), m.greedy, m.rng);
+  } else {
+    if (!ctx.state) return make_error(Errc::internal, "learned policy: no navigation state");
+    auto full = m.planner->augment(input, *ctx.state);
+    if (!full) return std::move(full).error();
+    a = choose_action(probabilities(*full), m.greedy, m.rng);
+  }
+  const auto node = static_cast<std::size_t>(input.action_indices[a]);
+  m.target = node < input.vertices.size() ? input.vertices[node] : no_vertex;
+  m.chosen_at = ctx.state ? ctx.state->travelled : 0.0;
+  return a;
 }
 
 void LearnedPolicy::reset(std::uint64_t seed) {
   impl_->rng.seed(seed);
+  impl_->target = no_vertex;
+  impl_->chosen_at = 0.0;
   if (impl_->planner) impl_->planner->reset();
 }
 

@@ -142,3 +142,45 @@ TEST_CASE("weights files without the planner_inputs entry still load", "[learned
   CHECK((*loaded)->config.planner_inputs == 0);
   fs::remove_all(dir);
 }
+
+TEST_CASE("decision_interval keeps the previous waypoint until that many metres are driven",
+          "[learned][planner]") {
+  const fs::path dir = fs::temp_directory_path() / ("pegnav_di_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  NetworkConfig c{16, 2};
+  c.planner_inputs = 1;
+  c.features = feature::count + planner_feature_count;
+  torch::manual_seed(9);
+  REQUIRE(save_actor(Actor(c), (dir / "m.pt").string()).ok());
+  policies::LearnedPolicy::Params p;
+  p.weights = (dir / "m.pt").string();
+  WallWorld w;
+  const PolicyContext ctx{&w.state, nullptr};
+  // The free choice between A and B...
+  auto free = policies::LearnedPolicy(p).select(w.in, ctx);
+  REQUIRE(free.ok());
+  const std::size_t other = 1 - *free;
+  // ...and a policy that was made to choose the other one first (the only action then).
+  p.decision_interval = 5.0;
+  policies::LearnedPolicy policy(p);
+  policy.reset(1);
+  PolicyInput only = w.in;
+  only.action_indices = {w.in.action_indices[other]};
+  REQUIRE(policy.select(only, ctx).ok());
+  w.state.travelled = 4.0;  // within the interval: kept
+  auto kept = policy.select(w.in, ctx);
+  REQUIRE(kept.ok());
+  CHECK(*kept == other);
+  w.state.travelled = 5.5;  // past it: the free choice again
+  auto again = policy.select(w.in, ctx);
+  REQUIRE(again.ok());
+  CHECK(*again == *free);
+  // reset() forgets the waypoint.
+  policy.reset(1);
+  REQUIRE(policy.select(only, ctx).ok());
+  policy.reset(2);
+  auto fresh = policy.select(w.in, ctx);
+  REQUIRE(fresh.ok());
+  CHECK(*fresh == *free);
+  fs::remove_all(dir);
+}

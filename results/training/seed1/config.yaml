@@ -11,8 +11,8 @@ training:
   embedding: 32
   encoder_layers: 1
   episodes: 4000
-  eval_episodes: 40
-  eval_every: 250
+  eval_episodes: 100
+  eval_every: 100
   frontier_layers: 1
   gamma: 0.99
   gat_layers: 1
@@ -22,12 +22,14 @@ training:
   lr_actor: 0.001
   lr_critic: 0.001
   maps: ../shared/maps/goal/train
+  planner_inputs: 1
   r_arrival: 10.0
+  shaping: geodesic
   tau: 0.01
-  threads: 2
-  torch_threads: 2
+  threads: 1
+  torch_threads: 1
   updates_per_transition: 0.25
   w_path: -0.05
   warmup_transitions: 1000
 # effective training parameters
-# episodes: 4000
+# episodes: 1200
