@@ -156,10 +156,10 @@ struct Worker {
   Result<Rollout> run(const SacAgent& agent, const Task& task, bool greedy,
                       const TrainParams& tp) {
     log.clear();
-    if (agent.network().planner_inputs && !planner)
-      planner = std::make_unique<learned::PlannerInputs>();
+    const bool planned = agent.network().planner_inputs != 0;
+    if (planned && !planner) planner = std::make_unique<learned::PlannerInputs>();
     auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
-        LearnerPolicy(&agent, greedy, &log, agent.network().planner_inputs ? planner.get() : nullptr));
+        LearnerPolicy(&agent, greedy, &log, planned ? planner.get() : nullptr));
     pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
         adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
     pipeline.frontier_policy_info.name = "learned (training)";

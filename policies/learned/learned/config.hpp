@@ -42,8 +42,8 @@ struct NetworkConfig {
         param("hops", &C::hops, "receptive field of the node encoder (edges)").in(1, 64),
         param("features", &C::features, "input feature columns used").in(1, 64),
         param("planner_inputs", &C::planner_inputs,
-              "1: append the planner columns (roadmap distance, optimistic geodesic, excess, unknown "
-              "part)")
+              "1: append the planner columns (roadmap distance, optimistic geodesic, "
+              "excess, unknown part)")
             .in(0, 1)};
   }
   Result<void> validate() const {

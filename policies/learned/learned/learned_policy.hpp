@@ -3,7 +3,8 @@
 /// `pegnav train`, run on the policy graph. Greedy (argmax) or stochastic (sampled from the
 /// actor's distribution, seeded by the episode seed) selection. The weights file describes the
 /// network it was made by, including whether it reads the planner inputs (then select() appends
-/// them from the navigation state's belief, learned/planner_inputs.hpp); missing, corrupt or shape-mismatched files are refused at creation.
+/// them from the navigation state's belief, learned/planner_inputs.hpp); missing, corrupt or
+/// shape-mismatched files are refused at creation.
 ///
 /// This header does not include torch (the network lives behind a pointer).
 
