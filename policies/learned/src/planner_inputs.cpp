@@ -71,16 +71,15 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
   const DistanceField& field =
       cache_.get(*state.belief, state.goal, p_.clearance, /*unknown_as_free=*/true);
   const OccupancyGrid& grid = cache_.grid();
-  const auto costs =
-      policies::node_costs(in, state, field, grid, p_.clearance + 1.5 * grid.resolution());
+  const double search = p_.clearance + 1.5 * grid.resolution();  // as the optimistic policy's
+  const auto costs = policies::node_costs(in, state, field, grid, search);
   double best = std::numeric_limits<double>::infinity();
   for (const auto a : in.action_indices)
     best = std::min(best, costs[static_cast<std::size_t>(a)].total());
-  const double search = p_.clearance + 1.5 * grid.resolution();
 
   PolicyInput out = in;
   const Eigen::Index n = in.features.rows();
-  out.features.resize(n, static_cast<Eigen::Index>(feature::count + planner_feature_count));
+  out.features = FeatureMatrix(n, feature::count + planner_feature_count);
   out.features.leftCols(feature::count) = in.features.leftCols(feature::count);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& c = costs[static_cast<std::size_t>(i)];
