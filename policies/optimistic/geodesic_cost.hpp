@@ -60,6 +60,12 @@ class GoalFieldCache {
 double field_distance(const DistanceField& field, const OccupancyGrid& grid, Point2 p,
                       double search);
 
+/// The `search` radius the policies pass to `field_distance`: the clearance plus 1.5 cells, so
+/// a node inside the inflated border still finds a free cell.
+inline double field_search_radius(double clearance, const OccupancyGrid& grid) {
+  return clearance + 1.5 * grid.resolution();
+}
+
 /// The two parts of a node's cost: d_roadmap(robot, node) (Dijkstra on the roadmap; the straight
 /// distance for nodes without a roadmap vertex or without a usable robot vertex) and
 /// d_geodesic(node, goal) (`field_distance`). Either may be +inf.

@@ -41,7 +41,7 @@ class Optimistic {
     const DistanceField& field = cache_.get(*ctx.state->belief, ctx.state->goal, p_.clearance,
                                             /*unknown_as_free=*/true);
     return select_by_geodesic(in, *ctx.state, field, cache_.grid(),
-                              p_.clearance + 1.5 * cache_.grid().resolution());
+                              field_search_radius(p_.clearance, cache_.grid()));
   }
   void reset(std::uint64_t) { cache_.clear(); }
 

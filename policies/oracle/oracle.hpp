@@ -42,7 +42,7 @@ class Oracle {
     const DistanceField& field =
         cache_.get(truth, ctx.state->goal, p_.clearance, /*unknown_as_free=*/false);
     return select_by_geodesic(in, *ctx.state, field, cache_.grid(),
-                              p_.clearance + 1.5 * truth.resolution());
+                              field_search_radius(p_.clearance, truth));
   }
   void reset(std::uint64_t) { cache_.clear(); }
 

@@ -144,7 +144,7 @@ struct Worker {
     if (tp.shaping != "geodesic" || s.goals.empty()) return {};
     constexpr double clearance = 0.25;
     const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
-    const double search = clearance + 1.5 * s.ground_truth.resolution();
+    const double search = policies::field_search_radius(clearance, s.ground_truth);
     std::vector<double> phi;
     for (const auto& d : log) {
       const double g = policies::field_distance(f, truth.grid(), d.robot, search);

@@ -89,15 +89,14 @@ Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const Policy
       const auto node = static_cast<std::size_t>(input.action_indices[a]);
       if (node < input.vertices.size() && input.vertices[node] == m.target) return a;
     }
-  std::size_t a = 0;
-  if (!m.planner) {
-    a = choose_action(probabilities(input), m.greedy, m.rng);
-  } else {
+  std::optional<PolicyInput> full;
+  if (m.planner) {
     if (!ctx.state) return make_error(Errc::internal, "learned policy: no navigation state");
-    auto full = m.planner->augment(input, *ctx.state);
-    if (!full) return std::move(full).error();
-    a = choose_action(probabilities(*full), m.greedy, m.rng);
+    auto r = m.planner->augment(input, *ctx.state);
+    if (!r) return std::move(r).error();
+    full = std::move(*r);
   }
+  const std::size_t a = choose_action(probabilities(full ? *full : input), m.greedy, m.rng);
   const auto node = static_cast<std::size_t>(input.action_indices[a]);
   m.target = node < input.vertices.size() ? input.vertices[node] : no_vertex;
   m.chosen_at = ctx.state ? ctx.state->travelled : 0.0;

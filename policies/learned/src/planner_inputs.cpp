@@ -71,7 +71,7 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
   const DistanceField& field =
       cache_.get(*state.belief, state.goal, p_.clearance, /*unknown_as_free=*/true);
   const OccupancyGrid& grid = cache_.grid();
-  const double search = p_.clearance + 1.5 * grid.resolution();  // as the optimistic policy's
+  const double search = policies::field_search_radius(p_.clearance, grid);
   const auto costs = policies::node_costs(in, state, field, grid, search);
   double best = std::numeric_limits<double>::infinity();
   for (const auto a : in.action_indices)

@@ -18,6 +18,29 @@ using namespace pegnav::learned;
 using pegnav::policies::test::WallWorld;
 namespace fs = std::filesystem;
 
+namespace {
+/// A per-process temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("pegnav_" + name + "_" + std::to_string(::getpid()))) {
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+/// Writes a small untrained actor that reads the planner inputs; returns its file.
+std::string planner_model(const fs::path& dir, std::uint64_t seed) {
+  NetworkConfig c{16, 2};
+  c.planner_inputs = 1;
+  c.features = feature::count + planner_feature_count;
+  torch::manual_seed(seed);
+  const std::string file = (dir / ("planner_" + std::to_string(seed) + ".pt")).string();
+  REQUIRE(save_actor(Actor(c), file).ok());
+  return file;
+}
+}  // namespace
+
 TEST_CASE("planner inputs append the optimistic planner's costs", "[learned][planner]") {
   WallWorld w;
   w.in.features.col(feature::goal_angle).setConstant(0.25f);
@@ -91,17 +114,9 @@ TEST_CASE("network config: the planner columns must be switched on to be read",
 }
 
 TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]") {
-  const fs::path dir = fs::temp_directory_path() / ("pegnav_pi_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  NetworkConfig c;
-  c.embedding = 16;
-  c.heads = 2;
-  c.planner_inputs = 1;
-  c.features = feature::count + planner_feature_count;
-  torch::manual_seed(5);
-  REQUIRE(save_actor(Actor(c), (dir / "pi.pt").string()).ok());
+  const TempDir dir("pi");
   policies::LearnedPolicy::Params p;
-  p.weights = (dir / "pi.pt").string();
+  p.weights = planner_model(dir.path, 5);
   policies::LearnedPolicy policy(p);
   CHECK(policy.reads_planner_inputs());
   WallWorld w;
@@ -117,16 +132,14 @@ TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]
   CHECK(*a == static_cast<std::size_t>(std::max_element(probs.begin(), probs.end()) -
                                        probs.begin()));
   // A paper-inputs model reads the graph as it comes.
-  REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir / "paper.pt").string()).ok());
-  p.weights = (dir / "paper.pt").string();
+  REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir.path / "paper.pt").string()).ok());
+  p.weights = (dir.path / "paper.pt").string();
   CHECK_FALSE(policies::LearnedPolicy(p).reads_planner_inputs());
-  fs::remove_all(dir);
 }
 
 TEST_CASE("weights files without the planner_inputs entry still load", "[learned][planner]") {
   // Files written before planner_inputs existed have a 7-entry config record.
-  const fs::path dir = fs::temp_directory_path() / ("pegnav_pi7_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const TempDir dir("pi7");
   const NetworkConfig c{16, 2};
   Actor actor(c);
   torch::serialize::OutputArchive old;
@@ -135,25 +148,18 @@ TEST_CASE("weights files without the planner_inputs entry still load", "[learned
                                              c.frontier_layers, c.hops, c.features},
                                             torch::kInt64));
   write_module(old, "actor", *actor);
-  old.save_to((dir / "old.pt").string());
-  auto loaded = load_actor((dir / "old.pt").string());
+  old.save_to((dir.path / "old.pt").string());
+  auto loaded = load_actor((dir.path / "old.pt").string());
   REQUIRE(loaded.ok());
   CHECK((*loaded)->config == c);
   CHECK((*loaded)->config.planner_inputs == 0);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("decision_interval keeps the previous waypoint until that many metres are driven",
           "[learned][planner]") {
-  const fs::path dir = fs::temp_directory_path() / ("pegnav_di_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  NetworkConfig c{16, 2};
-  c.planner_inputs = 1;
-  c.features = feature::count + planner_feature_count;
-  torch::manual_seed(9);
-  REQUIRE(save_actor(Actor(c), (dir / "m.pt").string()).ok());
+  const TempDir dir("di");
   policies::LearnedPolicy::Params p;
-  p.weights = (dir / "m.pt").string();
+  p.weights = planner_model(dir.path, 9);
   WallWorld w;
   const PolicyContext ctx{&w.state, nullptr};
   // The free choice between A and B...
@@ -182,5 +188,4 @@ TEST_CASE("decision_interval keeps the previous waypoint until that many metres 
   auto fresh = policy.select(w.in, ctx);
   REQUIRE(fresh.ok());
   CHECK(*fresh == *free);
-  fs::remove_all(dir);
 }
