@@ -72,6 +72,8 @@ class Episode {
   std::optional<std::vector<Point2>> plan_to_goal_if_visible();
   std::optional<std::vector<RoadmapVertex>> plan(RoadmapVertex target);
   bool retreat(const std::vector<TrajectorySample>& trajectory);
+  /// Removes the edge of the current route nearest to the robot (the controller got stuck).
+  void drop_stuck_edge();
 
   Pipeline& p_;
   const NavigatorParams& params_;
@@ -93,12 +95,14 @@ class Episode {
   std::vector<DynamicObstacle> seen_;
   std::vector<Point2> blacklist_;
   std::optional<Point2> waypoint_;
+  std::vector<RoadmapVertex> route_;   // roadmap vertices of the path being followed
   bool heading_for_goal_ = false;      // the current path ends at the goal (direct rule)
   bool retreating_ = false;            // following the trajectory back (stuck recovery)
   std::uint64_t goal_rule_after_ = 0;  // the direct rule waits until this decision
   PolicyInput last_input_;
   std::vector<Point2> approach_;                            // scratch of the goal rule
   std::vector<std::pair<double, RoadmapVertex>> near_;      // scratch of the goal rule
+  std::vector<char> reachable_;                             // scratch of decide
 
   std::uint64_t decisions_ = 0;
   double decision_ms_ = 0.0;
@@ -152,6 +156,7 @@ std::optional<std::vector<Point2>> Episode::plan_to_goal_if_visible() {
       if (sweep_collides(belief_, from, q, r, true)) continue;
       auto path = plan(v);
       if (!path) break;  // this node is cut off: try the next one
+      route_ = *path;
       auto points = to_points(g, *path);
       points.push_back(q);
       return points;
@@ -170,6 +175,15 @@ std::optional<std::vector<RoadmapVertex>> Episode::plan(RoadmapVertex target) {
   return std::nullopt;
 }
 
+void Episode::drop_stuck_edge() {
+  // The roadmap's clearance test passed this edge but the controller, with its safety
+  // margin, could not drive it (typically a corner cut close): the edge the robot is nearest
+  // to goes, so the next plan routes around it instead of sending the robot back.
+  if (const std::size_t i = nearest_segment(builder_.graph(), route_, pose_.position()))
+    builder_.remove_edge(route_[i - 1], route_[i]);
+  route_.clear();
+}
+
 bool Episode::retreat(const std::vector<TrajectorySample>& trajectory) {
   std::vector<Point2> back{pose_.position()};
   double length = 0.0;
@@ -185,6 +199,7 @@ bool Episode::retreat(const std::vector<TrajectorySample>& trajectory) {
 
 bool Episode::decide() {
   const auto t0 = Clock::now();
+  route_.clear();
   std::vector<Point2> points;
   std::optional<std::vector<Point2>> direct;
   if (decisions_ >= goal_rule_after_) direct = plan_to_goal_if_visible();
@@ -207,6 +222,14 @@ bool Episode::decide() {
         });
       });
     }
+    // Frontier nodes outside the robot's part of the roadmap cannot be planned to (a node
+    // whose edges all failed): they are not offered rather than tried and blacklisted, since
+    // the blacklist radius would also take reachable frontiers next to them.
+    mark_connected(builder_.graph(), builder_.robot_vertex(), reachable_);
+    std::erase_if(input->action_indices, [&](std::int32_t a) {
+      const RoadmapVertex v = input->vertices[static_cast<std::size_t>(a)];
+      return v != no_vertex && (v >= reachable_.size() || !reachable_[v]);
+    });
     map_nodes_ += static_cast<double>(input->node_count());
     ++extractions_;
     if (input->action_indices.empty()) {
@@ -234,6 +257,7 @@ bool Episode::decide() {
       return false;
     }
     points = to_points(g, *path);
+    route_ = std::move(*path);
   }
   decision_ms_ += ms_since(t0);
   ++decisions_;
@@ -384,6 +408,7 @@ EpisodeResult Episode::run(EpisodeRecording* rec) {
           need_decision = true;
           break;
         case ControlStatus::stuck:
+          if (!retreating_) drop_stuck_edge();
           if (waypoint_) blacklist_.push_back(*waypoint_);
           // Stuck on the way to the goal itself: let the policy lead for a few decisions, so
           // the goal is approached again from elsewhere.

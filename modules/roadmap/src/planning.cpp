@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "astar_visitor.hpp"
+#include "pegnav/roadmap/geometry.hpp"
 
 namespace pegnav {
 
@@ -68,6 +69,36 @@ std::vector<Point2> subgoals(const Roadmap& g, std::span<const RoadmapVertex> pa
     break;
   }
   return out;
+}
+
+void mark_connected(const Roadmap& g, RoadmapVertex from, std::vector<char>& out) {
+  const auto n = boost::num_vertices(g);
+  out.assign(n, 0);
+  if (from >= n) return;
+  std::vector<RoadmapVertex> stack{from};
+  out[from] = 1;
+  while (!stack.empty()) {
+    const RoadmapVertex v = stack.back();
+    stack.pop_back();
+    for (const auto u : boost::make_iterator_range(boost::adjacent_vertices(v, g)))
+      if (!out[u]) {
+        out[u] = 1;
+        stack.push_back(u);
+      }
+  }
+}
+
+std::size_t nearest_segment(const Roadmap& g, std::span<const RoadmapVertex> path, Point2 p) {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double d = point_segment_distance(p, g[path[i - 1]].position, g[path[i]].position);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
 }
 
 RoadmapVertex nearest_vertex(const Roadmap& g, Point2 p) {

@@ -134,6 +134,13 @@ std::size_t RoadmapBuilder::remove_blocked_edges(const OccupancyGrid& belief,
   return removed;
 }
 
+bool RoadmapBuilder::remove_edge(RoadmapVertex a, RoadmapVertex b) {
+  const auto n = boost::num_vertices(graph_);
+  if (a >= n || b >= n || !boost::edge(a, b, graph_).second) return false;
+  boost::remove_edge(a, b, graph_);
+  return true;
+}
+
 bool RoadmapBuilder::try_edge(const OccupancyGrid& belief, RoadmapVertex a, RoadmapVertex b,
                               double clearance) {
   if (!segment_clear(belief, graph_[a].position, graph_[b].position, clearance)) return false;
@@ -275,7 +282,9 @@ void RoadmapBuilder::refresh_frontiers(const OccupancyGrid& belief) {
     node_state_[v].retest = false;
     if (is_path_category(graph_[v].category) || node_state_[v].retired) continue;
     const bool was = graph_[v].category == NodeCategory::frontier;
-    if (auto w = find_frontier_witness(belief, graph_[v].position, p_.observation_radius)) {
+    if (!position_clear(belief, graph_[v].position, p_.robot_radius)) {
+      set_frontier(v, false, {});
+    } else if (auto w = find_frontier_witness(belief, graph_[v].position, p_.observation_radius)) {
       set_frontier(v, true, *w);
       if (!was) frontiers_.push_back(v);
     } else {
@@ -289,6 +298,13 @@ void RoadmapBuilder::refresh_frontiers(const OccupancyGrid& belief) {
     if (graph_[v].category != NodeCategory::frontier) continue;  // became a path node
     ++stats_.witnesses_checked;
     auto& s = node_state_[v];
+    // A wall seen within the clearance since the node was sampled: the robot cannot stand
+    // there, and the node's edges would all fail the clearance test.
+    if (!position_clear(belief, graph_[v].position, p_.robot_radius)) {
+      set_frontier(v, false, {});
+      ++stats_.frontiers_removed;
+      continue;
+    }
     bool alive = s.has_witness && witness_valid(belief, s.witness);
     if (!alive) {
       ++stats_.frontiers_rescanned;
@@ -341,6 +357,7 @@ void RoadmapBuilder::promote_known_nodes(const OccupancyGrid& belief,
       if (s.stamp == stamp_ || distance(graph_[v].position, centre) > reach) return;
       s.stamp = stamp_;
       ++stats_.known_rechecked;
+      if (!position_clear(belief, graph_[v].position, p_.robot_radius)) return;
       if (auto w = find_frontier_witness(belief, graph_[v].position, p_.observation_radius)) {
         graph_[v].observed_from = robot_vertex_;
         set_frontier(v, true, *w);

@@ -100,3 +100,36 @@ TEST_CASE("nearest_vertex", "[roadmap][planning]") {
   CHECK(nearest_vertex(g, {1.6, 0.9}) == 2);
   CHECK(nearest_vertex(g, {9, 9}) == 1);
 }
+
+TEST_CASE("mark_connected marks the component of a vertex", "[roadmap][planning]") {
+  Roadmap g;
+  for (int i = 0; i < 6; ++i) add_node(g, {1.0 * i, 0.0});
+  connect(g, 0, 1);
+  connect(g, 1, 2);
+  connect(g, 3, 4);  // 5 is isolated
+  std::vector<char> in;
+  mark_connected(g, 1, in);
+  CHECK(in == std::vector<char>{1, 1, 1, 0, 0, 0});
+  mark_connected(g, 4, in);
+  CHECK(in == std::vector<char>{0, 0, 0, 1, 1, 0});
+  mark_connected(g, 5, in);
+  CHECK(in == std::vector<char>{0, 0, 0, 0, 0, 1});
+  mark_connected(g, no_vertex, in);
+  CHECK(in == std::vector<char>(6, 0));
+}
+
+TEST_CASE("nearest_segment picks the segment of a path closest to a point",
+          "[roadmap][planning]") {
+  Roadmap g;
+  add_node(g, {0, 0});
+  add_node(g, {0, 2});
+  add_node(g, {2, 2});
+  add_node(g, {2, 0});
+  const std::vector<RoadmapVertex> path{0, 1, 2, 3};
+  CHECK(nearest_segment(g, path, {-0.5, 1.0}) == 1);
+  CHECK(nearest_segment(g, path, {1.0, 2.3}) == 2);
+  CHECK(nearest_segment(g, path, {2.4, 0.5}) == 3);
+  CHECK(nearest_segment(g, path, {1.0, 1.0}) == 1);  // equidistant from all: the first
+  CHECK(nearest_segment(g, std::vector<RoadmapVertex>{2}, {0, 0}) == 0);
+  CHECK(nearest_segment(g, {}, {0, 0}) == 0);
+}

@@ -93,9 +93,11 @@ void check_invariants(const RoadmapBuilder& b, const OccupancyGrid& belief,
                              p.observation_radius + belief.resolution();
         }
       CHECK(unknown_near);
+      CHECK(position_clear(belief, g[v].position, p.robot_radius));
       CHECK(is_frontier_cell(belief, b.frontier_witness(v)));
       CHECK(path_set.count(g[v].observed_from) == 1);
-    } else if (c == NodeCategory::known && !b.retired(v)) {
+    } else if (c == NodeCategory::known && !b.retired(v) &&
+               position_clear(belief, g[v].position, p.robot_radius)) {
       // Incremental maintenance equals a from-scratch test.
       CHECK_FALSE(find_frontier_witness(belief, g[v].position, p.observation_radius));
     }
@@ -230,6 +232,109 @@ TEST_CASE("loop-closure offsets shift the nodes added since a vertex", "[roadmap
       CHECK(find_frontier_witness(belief, g[v].position, b.params().observation_radius));
   b.apply_loop_closure_offset(off, n + 5);  // past the end: nothing happens
   CHECK(g[0].position == before[0]);
+}
+
+namespace {
+
+/// A belief free on [x0, x1] x [y0, y1] (metres), unknown elsewhere; the new cells appended.
+void mark_free(OccupancyGrid& belief, double x0, double y0, double x1, double y1,
+               std::vector<CellIndex>& fresh) {
+  for (int y = 0; y < belief.height(); ++y)
+    for (int x = 0; x < belief.width(); ++x) {
+      const Point2 c = belief.center({x, y});
+      if (c.x < x0 || c.x > x1 || c.y < y0 || c.y > y1 || belief.at(CellIndex{x, y}) == Cell::free)
+        continue;
+      belief.set({x, y}, Cell::free);
+      fresh.push_back({x, y});
+    }
+}
+
+std::vector<RoadmapVertex> frontiers_in(const RoadmapBuilder& b, double x0, double y0, double x1,
+                                        double y1) {
+  std::vector<RoadmapVertex> out;
+  for (auto v : b.frontier_nodes()) {
+    const Point2 p = b.graph()[v].position;
+    if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a frontier node crowded by a wall seen later is no frontier any more",
+          "[roadmap][builder]") {
+  // A free room whose right side borders unknown space: its nodes there are frontier nodes.
+  OccupancyGrid belief(60, 60, 0.2);
+  std::vector<CellIndex> fresh;
+  mark_free(belief, 1.0, 1.0, 6.0, 11.0, fresh);
+  RoadmapParams params;
+  params.node_density = 20.0;
+  RoadmapBuilder b(params, 3);
+  b.update(belief, fresh, {2.0, 6.0, 0.0});
+  const auto right = frontiers_in(b, 5.0, 1.0, 6.0, 11.0);
+  REQUIRE(!right.empty());
+  const RoadmapVertex v = right.front();
+  const Point2 p = b.graph()[v].position;
+  // A wall turns up one cell beside the node: inside the robot's clearance.
+  belief.set(belief.to_cell(p + Point2{0.0, 0.2}), Cell::occupied);
+  REQUIRE_FALSE(position_clear(belief, p, params.robot_radius));
+  b.update(belief, {}, {2.0, 6.0, 0.0});
+  CHECK(b.graph()[v].category == NodeCategory::known);
+  // New cells nearby re-test the known nodes there: it is not promoted again.
+  fresh.clear();
+  mark_free(belief, 6.0, 1.0, 6.6, 11.0, fresh);
+  b.update(belief, fresh, {2.0, 6.0, 0.0});
+  CHECK(b.graph()[v].category != NodeCategory::frontier);
+  for (auto u : b.frontier_nodes())
+    CHECK(position_clear(belief, b.graph()[u].position, params.robot_radius));
+}
+
+TEST_CASE("a frontier node left without edges connects once the gap is seen",
+          "[roadmap][builder]") {
+  // The room, an unknown strip 0.4 m wide (the cells between two beams), and a small free
+  // patch beyond it bordering unknown space: the patch's node has no edge across the strip.
+  OccupancyGrid belief(60, 60, 0.2);
+  std::vector<CellIndex> fresh;
+  mark_free(belief, 1.0, 1.0, 5.0, 9.0, fresh);
+  mark_free(belief, 5.5, 4.6, 6.1, 5.4, fresh);
+  RoadmapParams params;
+  params.node_density = 20.0;
+  RoadmapBuilder b(params, 5);
+  b.update(belief, fresh, {3.0, 5.0, 0.0});
+  const auto patch = frontiers_in(b, 5.4, 4.5, 6.2, 5.5);
+  REQUIRE(patch.size() == 1);
+  const RoadmapVertex v = patch.front();
+  REQUIRE(boost::out_degree(v, b.graph()) == 0);
+  const auto before = boost::num_vertices(b.graph());
+  // The strip is observed; the patch's far side stays unknown, so it is still a frontier.
+  fresh.clear();
+  mark_free(belief, 5.0, 4.6, 5.5, 5.4, fresh);
+  b.update(belief, fresh, {3.0, 5.0, 0.0});
+  REQUIRE(b.graph()[v].category == NodeCategory::frontier);
+  // It connected to a node of the room (not only to a node sampled in the strip just now).
+  bool to_room = false;
+  for (const auto u : boost::make_iterator_range(boost::adjacent_vertices(v, b.graph())))
+    to_room = to_room || u < before;
+  CHECK(to_room);
+  CHECK(astar(b.graph(), b.robot_vertex(), v));
+}
+
+TEST_CASE("remove_edge drops one edge and reports whether it was there", "[roadmap][builder]") {
+  OccupancyGrid belief(40, 40, 0.2);
+  std::vector<CellIndex> fresh;
+  mark_free(belief, 0.2, 0.2, 7.8, 7.8, fresh);
+  RoadmapBuilder b(RoadmapParams{}, 1);
+  b.update(belief, fresh, {4.0, 4.0, 0.0});
+  const Roadmap& g = b.graph();
+  REQUIRE(boost::num_edges(g) > 0);
+  const auto e = *boost::edges(g).first;
+  const auto s = boost::source(e, g), t = boost::target(e, g);
+  const auto edges = boost::num_edges(g);
+  CHECK(b.remove_edge(t, s));
+  CHECK_FALSE(boost::edge(s, t, g).second);
+  CHECK(boost::num_edges(g) == edges - 1);
+  CHECK_FALSE(b.remove_edge(s, t));
+  CHECK_FALSE(b.remove_edge(s, no_vertex));
 }
 
 TEST_CASE("the builder is deterministic per seed", "[roadmap][builder]") {

@@ -29,6 +29,15 @@ double path_length(const Roadmap& graph, std::span<const RoadmapVertex> path);
 std::vector<Point2> subgoals(const Roadmap& graph, std::span<const RoadmapVertex> path,
                              double replan_distance);
 
+/// `out[v]` = 1 for every vertex connected to `from` (itself included), 0 for the others;
+/// all 0 when `from` is not in the graph. `out` is resized to the vertex count (reuse it to
+/// avoid allocations).
+void mark_connected(const Roadmap& graph, RoadmapVertex from, std::vector<char>& out);
+
+/// The index i (>= 1) of the segment path[i-1]-path[i] nearest to `p`, the first on ties;
+/// 0 when `path` has fewer than two vertices.
+std::size_t nearest_segment(const Roadmap& graph, std::span<const RoadmapVertex> path, Point2 p);
+
 /// The vertex nearest to `p` (linear scan; the builder has a hashed query), `no_vertex` for an
 /// empty graph.
 RoadmapVertex nearest_vertex(const Roadmap& graph, Point2 p);

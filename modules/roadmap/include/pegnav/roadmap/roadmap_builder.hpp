@@ -109,6 +109,10 @@ class RoadmapBuilder {
   const RoadmapParams& params() const noexcept { return p_; }
   const RoadmapUpdateStats& last_update() const noexcept { return stats_; }
 
+  /// Removes the edge a-b if there is one (the robot could not drive along it); true if it
+  /// was there.
+  bool remove_edge(RoadmapVertex a, RoadmapVertex b);
+
   /// The decision-time view (spans into this builder: valid until the next update).
   NavState nav_state(const OccupancyGrid& belief, Pose2 robot, Point2 goal) const;
 
