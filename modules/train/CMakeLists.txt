@@ -5,7 +5,7 @@ if(NOT PEGNAV_WITH_TORCH)
 endif()
 
 pegnav_add_module(train
-  SOURCES src/sac.cpp src/trainer.cpp
+  SOURCES src/replay.cpp src/sac.cpp src/trainer.cpp
   PUBLIC_DEPS pegnav::nav pegnav_learned
   PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt)
 
@@ -15,7 +15,7 @@ pegnav_warnings(pegnav-train)
 install(TARGETS pegnav-train RUNTIME DESTINATION bin)
 
 pegnav_add_tests(train_tests
-  SOURCES test/sac_test.cpp test/trainer_test.cpp
+  SOURCES test/replay_test.cpp test/sac_test.cpp test/trainer_test.cpp
   DEPS pegnav::train pegnav::mapgen)
 if(TARGET train_tests)
   target_compile_definitions(train_tests PRIVATE PEGNAV_PLUGIN_DIR="${PEGNAV_PLUGIN_DIR}")

@@ -475,7 +475,14 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     }
   }
 
+  // The experience of a resumed run (runs checkpointed before the buffer was saved refill it).
+  const fs::path replay_file = o.out / run_files::replay;
   ReplayBuffer replay(static_cast<std::size_t>(tp.replay_capacity));
+  if (o.resume && fs::exists(replay_file)) {
+    auto loaded = ReplayBuffer::load(replay_file, static_cast<std::size_t>(tp.replay_capacity));
+    if (!loaded) return std::move(loaded).error();
+    replay = std::move(*loaded);
+  }
   std::mt19937_64 rng(mix(o.seed, static_cast<std::uint64_t>(prog.episodes)));
   Bar bar(o.progress);
   std::ofstream curves(o.out / run_files::curves_csv, std::ios::app);
@@ -491,6 +498,7 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     curves.flush();
     evals.flush();
     if (auto r = agent.save_checkpoint(ckpt.string(), prog); !r) return r;
+    if (auto r = replay.save(replay_file); !r) return r;
     if (auto r = agent.export_actor((o.out / run_files::model).string()); !r) return r;
     if (prog.episodes >= 1) {
       auto r = write_curves({o.out}, o.out / "plot", std::max<std::int64_t>(1, prog.episodes / 60));

@@ -90,15 +90,29 @@ TEST_CASE("train: a short run writes checkpoints, model, curves; --resume contin
   CHECK((*actor)->config.embedding == 16);
 
   SECTION("resume continues the same run") {
+    CHECK(fs::exists(o.out / run_files::replay));
     TrainOptions again = o;
     again.resume = true;
     again.episodes = 8;
+    // Updates wait for as many transitions as the first part collected: only the saved replay
+    // buffer has them at once.
+    again.overrides = {"training.warmup_transitions=" + std::to_string(r->progress.transitions)};
     auto r2 = run_training(again, testing::built_plugins());
     REQUIRE(r2.ok());
     CHECK(r2->progress.episodes == 8);
     CHECK(r2->progress.updates > r->progress.updates);
     CHECK(rows(o.out / run_files::curves_csv) == 8);
     CHECK(rows(o.out / run_files::eval_csv) == 2);
+  }
+  SECTION("resume with a corrupt replay buffer is refused") {
+    std::ofstream(o.out / run_files::replay, std::ios::trunc) << "garbage";
+    TrainOptions again = o;
+    again.resume = true;
+    again.episodes = 8;
+    auto r2 = run_training(again, testing::built_plugins());
+    REQUIRE_FALSE(r2.ok());
+    CHECK_THAT(r2.error().message, Catch::Contains("replay.bin") &&
+                                       Catch::Contains("not a usable replay buffer"));
   }
   SECTION("a second run into the same folder is refused") {
     auto r2 = run_training(o, testing::built_plugins());

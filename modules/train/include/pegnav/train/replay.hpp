@@ -1,9 +1,12 @@
 #pragma once
-/// A fixed-capacity ring buffer of transitions with uniform sampling.
+/// A fixed-capacity ring buffer of transitions with uniform sampling, saved with each
+/// checkpoint so that `pegnav train --resume` continues with the same experience.
 
+#include <filesystem>
 #include <random>
 #include <vector>
 
+#include "pegnav/core/result.hpp"
 #include "pegnav/train/sac.hpp"
 
 namespace pegnav::train {
@@ -30,6 +33,19 @@ class ReplayBuffer {
     for (auto& t : out) t = &data_[pick(rng)];
     return out;
   }
+
+  /// The transitions, oldest first.
+  std::vector<const Transition*> in_order() const;
+
+  /// Writes the transitions (oldest first; a policy graph shared by two transitions is stored
+  /// once) to `file`, through a temporary file and a rename, so a crash never leaves half a
+  /// buffer behind. Errc::io naming the file on failure.
+  Result<void> save(const std::filesystem::path& file) const;
+
+  /// A buffer of `capacity` holding the transitions of a file written by `save` (the newest
+  /// `capacity` ones when the file holds more). A truncated or corrupt file, or one whose
+  /// graphs do not pass `validate`, is Errc::invalid_input naming the file and the reason.
+  static Result<ReplayBuffer> load(const std::filesystem::path& file, std::size_t capacity);
 
  private:
   std::size_t capacity_;

@@ -145,6 +145,7 @@ Result<TrainSummary> run_training(const TrainOptions& options, const Registry& r
 /// The files of a run directory.
 namespace run_files {
 inline constexpr const char* checkpoint = "checkpoint.pt";
+inline constexpr const char* replay = "replay.bin";  ///< the replay buffer of the checkpoint
 inline constexpr const char* model = "model.pt";       ///< latest actor (deployable)
 inline constexpr const char* best = "best.pt";         ///< best held-back SPL (deployable)
 inline constexpr const char* curves_csv = "curves.csv";

@@ -1,0 +1,152 @@
+// The replay buffer: ring order, and the file `pegnav train` checkpoints it to (round trip,
+// shared graphs stored once, corrupt files refused with the file named).
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "pegnav/train/replay.hpp"
+
+using namespace pegnav;
+using namespace pegnav::train;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Robot node 0 and `frontiers` action nodes joined to it; `tag` marks the graph.
+std::shared_ptr<PolicyInput> graph(int frontiers, float tag) {
+  auto in = std::make_shared<PolicyInput>();
+  const int n = frontiers + 1;
+  in->features = FeatureMatrix::Zero(n, feature::count);
+  in->features(0, feature::category) = 1.0f;
+  in->features(0, feature::goal_distance) = tag;
+  for (int i = 1; i < n; ++i) {
+    in->features(i, feature::category) = -1.0f / 3.0f;
+    in->edges.push_back({0, i});
+    in->action_indices.push_back(i);
+  }
+  for (int i = 0; i < n; ++i) {
+    in->positions.push_back({0.5 * i, tag});
+    in->vertices.push_back(static_cast<RoadmapVertex>(10 + i));
+  }
+  in->robot_index = 0;
+  return in;
+}
+
+/// One episode of `n` decisions: transition i goes from graph i to graph i + 1.
+std::vector<Transition> episode(int n, float tag0) {
+  std::vector<std::shared_ptr<PolicyInput>> g;
+  for (int i = 0; i <= n; ++i) g.push_back(graph(2 + i % 3, tag0 + 0.01f * i));
+  std::vector<Transition> out;
+  for (int i = 0; i < n; ++i) {
+    Transition t;
+    t.state = g[static_cast<std::size_t>(i)];
+    t.action = static_cast<std::size_t>(i % 2);
+    t.reward = -0.05 * i;
+    t.done = i + 1 == n;
+    if (!t.done) t.next = g[static_cast<std::size_t>(i + 1)];
+    out.push_back(t);
+  }
+  return out;
+}
+
+struct TempFile {
+  fs::path path = fs::temp_directory_path() /
+                  ("pegnav_replay_" + std::to_string(::getpid()) + ".bin");
+  ~TempFile() { fs::remove(path); }
+};
+
+bool same(const PolicyInput& a, const PolicyInput& b) {
+  return a.features == b.features && a.positions == b.positions && a.vertices == b.vertices &&
+         a.edges == b.edges && a.robot_index == b.robot_index &&
+         a.action_indices == b.action_indices;
+}
+
+}  // namespace
+
+TEST_CASE("replay keeps the newest transitions, oldest first", "[train][replay]") {
+  ReplayBuffer r(4);
+  for (auto& t : episode(6, 0.0f)) r.push(t);
+  REQUIRE(r.size() == 4);
+  const auto order = r.in_order();
+  for (std::size_t i = 0; i < 4; ++i) CHECK(order[i]->reward == Approx(-0.05 * (i + 2)));
+}
+
+TEST_CASE("replay files round-trip, sharing graphs", "[train][replay]") {
+  TempFile f;
+  ReplayBuffer r(5);
+  for (auto& t : episode(4, 0.1f)) r.push(t);
+  for (auto& t : episode(3, 0.5f)) r.push(t);  // wraps: 7 pushed into 5
+  REQUIRE(r.save(f.path).ok());
+  CHECK_FALSE(fs::exists(f.path.string() + ".tmp"));
+
+  auto back = ReplayBuffer::load(f.path, 5);
+  REQUIRE(back.ok());
+  REQUIRE(back->size() == 5);
+  const auto a = r.in_order(), b = back->in_order();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    INFO("transition " << i);
+    CHECK(same(*a[i]->state, *b[i]->state));
+    CHECK(a[i]->action == b[i]->action);
+    CHECK(a[i]->reward == b[i]->reward);
+    CHECK(a[i]->done == b[i]->done);
+    REQUIRE(bool(a[i]->next) == bool(b[i]->next));
+    if (a[i]->next) CHECK(same(*a[i]->next, *b[i]->next));
+  }
+  // A graph that is the next state of one transition and the state of the following one is
+  // one object again after loading.
+  CHECK(b[0]->next.get() == b[1]->state.get());
+
+  // A smaller capacity keeps the newest ones.
+  auto small = ReplayBuffer::load(f.path, 2);
+  REQUIRE(small.ok());
+  REQUIRE(small->size() == 2);
+  CHECK(small->in_order()[1]->reward == a[4]->reward);
+}
+
+TEST_CASE("corrupt replay files are refused with the file named", "[train][replay]") {
+  TempFile f;
+  ReplayBuffer r(8);
+  for (auto& t : episode(3, 0.2f)) r.push(t);
+  REQUIRE(r.save(f.path).ok());
+  std::string bytes;
+  {
+    std::ifstream in(f.path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto refused = [&](const std::string& content, const std::string& why) {
+    std::ofstream(f.path, std::ios::binary | std::ios::trunc) << content;
+    auto back = ReplayBuffer::load(f.path, 8);
+    REQUIRE_FALSE(back.ok());
+    CHECK(back.error().code == Errc::invalid_input);
+    CHECK_THAT(back.error().message, Catch::Contains(f.path.string()) && Catch::Contains(why));
+  };
+  SECTION("wrong magic") { refused("not a replay buffer at all", "wrong magic"); }
+  SECTION("truncated") {
+    for (std::size_t cut : {bytes.size() / 3, bytes.size() - 1})
+      refused(bytes.substr(0, cut), "truncated");
+  }
+  SECTION("trailing bytes") { refused(bytes + "x", "trailing bytes"); }
+  SECTION("a graph count larger than the file") {
+    std::string b = bytes;
+    b[8 + 7] = '\x7f';  // the high byte of the graph count
+    refused(b, "not a usable replay buffer");
+  }
+  SECTION("an action outside the state's actions") {
+    std::string b = bytes;
+    // The first transition follows the graphs: its action is the 8 bytes after its state id.
+    const std::size_t first = b.size() - 3 * (8 + 8 + 8 + 1 + 8);
+    b[first + 8] = '\x09';
+    refused(b, "action out of range");
+  }
+  SECTION("a missing file") {
+    fs::remove(f.path);
+    auto back = ReplayBuffer::load(f.path, 8);
+    REQUIRE_FALSE(back.ok());
+    CHECK(back.error().code == Errc::io);
+  }
+}
