@@ -169,7 +169,8 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   const fs::path out = c.out;
   if (auto w = write_episodes_csv(*results, out / "episodes.csv"); !w) return fail(w.error());
   const auto summary = summarise(*results);
-  if (auto w = write_summaries(summary, out, cmdline); !w) return fail(w.error());
+  if (auto w = write_summaries(summary, out, cmdline, paired_spl(*results)); !w)
+    return fail(w.error());
   if (c.trajectories)
     for (const auto& r : *results)
       if (auto w = write_trajectory_csv(

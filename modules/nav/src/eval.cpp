@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <random>
 #include <thread>
 
 #include <fmt/core.h>
@@ -218,8 +219,56 @@ std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results) 
   return out;
 }
 
+std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results) {
+  // SPL per policy (in order of appearance) and episode.
+  std::vector<std::string> policies;
+  std::map<std::string, std::map<std::size_t, double>> spl;
+  for (const auto& r : results) {
+    if (!spl.count(r.policy)) policies.push_back(r.policy);
+    spl[r.policy][r.episode] = r.spl;
+  }
+  std::vector<PairedSpl> out;
+  if (policies.size() < 2) return out;
+  const auto& first = spl[policies[0]];
+  for (std::size_t k = 1; k < policies.size(); ++k) {
+    PairedSpl p;
+    p.first = policies[0];
+    p.other = policies[k];
+    std::vector<double> d;
+    for (const auto& [episode, v] : spl[policies[k]])
+      if (auto it = first.find(episode); it != first.end()) d.push_back(it->second - v);
+    p.episodes = d.size();
+    if (d.empty()) {
+      out.push_back(p);
+      continue;
+    }
+    double sum = 0.0;
+    for (double x : d) {
+      sum += x;
+      p.better += x > 1e-9;
+      p.worse += x < -1e-9;
+    }
+    const auto n = d.size();
+    p.mean_diff = sum / static_cast<double>(n);
+    constexpr int resamples = 10000;
+    std::mt19937_64 rng(0);
+    std::vector<double> means(resamples);
+    for (auto& m : means) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        s += d[static_cast<std::size_t>(((rng() >> 32) * static_cast<std::uint64_t>(n)) >> 32)];
+      m = s / static_cast<double>(n);
+    }
+    std::sort(means.begin(), means.end());
+    p.ci_low = means[resamples / 40];
+    p.ci_high = means[resamples - 1 - resamples / 40];
+    out.push_back(p);
+  }
+  return out;
+}
+
 Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs::path& dir,
-                             const std::string& command) {
+                             const std::string& command, const std::vector<PairedSpl>& paired) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   nlohmann::ordered_json j;
@@ -234,6 +283,17 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                              {"decision_ms", s.decision_ms},
                              {"path_length_m", s.path_length_m},
                              {"collisions", s.collisions}});
+  if (!paired.empty()) {
+    j["paired_spl"] = nlohmann::ordered_json::array();
+    for (const auto& p : paired)
+      j["paired_spl"].push_back({{"first", p.first},
+                                 {"other", p.other},
+                                 {"episodes", p.episodes},
+                                 {"mean_diff", p.mean_diff},
+                                 {"ci95", {p.ci_low, p.ci_high}},
+                                 {"better", p.better},
+                                 {"worse", p.worse}});
+  }
   {
     std::ofstream out(dir / "summary.json");
     if (!out) return make_error(Errc::io, (dir / "summary.json").string() + ": cannot be written");
@@ -247,8 +307,19 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
     md << fmt::format("| {} | {} | {:.2f} | {:.3f} | {:.1f} | {:.3f} | {:.1f} | {} |\n", s.policy,
                       s.episodes, s.sr, s.spl, s.avg_map, s.decision_ms, s.path_length_m,
                       s.collisions);
-  md << "\n\\* Avg Map: mean policy-input size, over the succeeded episodes.\n\nCommand: `"
-     << command << "`\n";
+  md << "\n\\* Avg Map: mean policy-input size, over the succeeded episodes.\n";
+  if (!paired.empty()) {
+    md << "\nPaired SPL difference of " << paired.front().first
+       << " against each policy on the same episodes (95 % bootstrap interval; better / worse: "
+          "episodes where "
+       << paired.front().first << " is ahead / behind):\n\n"
+       << "| Against | Episodes | SPL difference | 95 % interval | Better | Worse |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const auto& p : paired)
+      md << fmt::format("| {} | {} | {:+.4f} | [{:+.4f}, {:+.4f}] | {} | {} |\n", p.other,
+                        p.episodes, p.mean_diff, p.ci_low, p.ci_high, p.better, p.worse);
+  }
+  md << "\nCommand: `" << command << "`\n";
   return ok();
 }
 

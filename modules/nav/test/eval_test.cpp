@@ -135,6 +135,42 @@ TEST_CASE("summaries follow the paper's definitions", "[nav][eval]") {
   CHECK(s[0].avg_map == Approx(200.0));  // over the succeeded runs only
 }
 
+TEST_CASE("the paired SPL comparison pairs episodes and brackets the mean", "[nav][eval]") {
+  std::vector<EpisodeResult> rs;
+  auto add = [&](const char* policy, std::size_t episode, double spl) {
+    EpisodeResult r;
+    r.policy = policy;
+    r.episode = episode;
+    r.spl = spl;
+    rs.push_back(r);
+  };
+  const std::vector<double> a{0.9, 0.8, 0.7, 0.95, 0.6}, b{0.8, 0.8, 0.9, 0.85, 0.5};
+  for (std::size_t i = 0; i < a.size(); ++i) add("a", i, a[i]);
+  for (std::size_t i = 0; i < b.size(); ++i) add("b", b.size() - 1 - i, b[b.size() - 1 - i]);
+  for (std::size_t i = 0; i < a.size(); ++i) add("c", i, a[i] - 0.1);  // a constant lead
+  add("d", 7, 0.5);                                                    // no common episode
+  const auto p = paired_spl(rs);
+  REQUIRE(p.size() == 3);
+  CHECK(p[0].first == "a");
+  CHECK(p[0].other == "b");
+  CHECK(p[0].episodes == 5);
+  CHECK(p[0].mean_diff == Approx(0.02));  // (0.1 + 0 - 0.2 + 0.1 + 0.1) / 5
+  CHECK(p[0].better == 3);
+  CHECK(p[0].worse == 1);
+  CHECK(p[0].ci_low < p[0].mean_diff);
+  CHECK(p[0].ci_high > p[0].mean_diff);
+  CHECK(p[0].ci_low >= -0.2 - 1e-12);  // resampled means stay within the differences
+  CHECK(p[0].ci_high <= 0.1 + 1e-12);
+  CHECK(p[1].mean_diff == Approx(0.1));
+  CHECK(p[1].ci_low == Approx(0.1));
+  CHECK(p[1].ci_high == Approx(0.1));
+  CHECK(p[1].better == 5);
+  CHECK(p[2].episodes == 0);
+  CHECK(paired_spl(std::vector<EpisodeResult>(rs.begin(), rs.begin() + 5)).empty());
+  // Deterministic: the same interval every time.
+  CHECK(paired_spl(rs)[0].ci_low == p[0].ci_low);
+}
+
 TEST_CASE("limit keeps the first maps in natural order", "[nav][eval]") {
   Dir dir;
   for (const char* f : {"img_10.png", "img_2.png", "img_1.png", "notes.txt"}) dir.write(f, "x");

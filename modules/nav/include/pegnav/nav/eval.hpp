@@ -60,8 +60,26 @@ struct PolicySummary {
 };
 
 std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results);
-/// summary.json and summary.md (one row per policy: SR, SPL, Avg Map, decision time).
+
+/// The first policy of an eval against another one on the same episodes (paired by episode).
+struct PairedSpl {
+  std::string first, other;
+  std::size_t episodes = 0;  ///< episodes both ran
+  double mean_diff = 0.0;    ///< mean of SPL_first - SPL_other
+  /// 95 % paired bootstrap interval of mean_diff: 10000 resamples of the episodes with
+  /// replacement (mt19937_64 seeded 0 and an integer mapping of its own, so the same on every
+  /// standard library), the 2.5th and 97.5th percentiles of the resampled means.
+  double ci_low = 0.0, ci_high = 0.0;
+  std::size_t better = 0, worse = 0;  ///< episodes where the first is ahead / behind (> 1e-9)
+};
+
+/// One `PairedSpl` per policy after the first (in the order of `results`); empty for one policy.
+std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results);
+
+/// summary.json and summary.md (one row per policy: SR, SPL, Avg Map, decision time; then the
+/// paired comparison of the first policy with each other one, when given).
 Result<void> write_summaries(const std::vector<PolicySummary>& summary,
-                             const std::filesystem::path& dir, const std::string& command);
+                             const std::filesystem::path& dir, const std::string& command,
+                             const std::vector<PairedSpl>& paired = {});
 
 }  // namespace pegnav
