@@ -53,6 +53,7 @@ foreach(_t pegnav plugin_tests nav_tests pegnav_bench)
   endif()
 endforeach()
 if(TARGET plugin_tests)
-  add_dependencies(plugin_tests pegnav_plugin_throwing_factory pegnav_broken_no_entry
+  add_dependencies(plugin_tests pegnav_plugin_throwing_factory pegnav_plugin_orphan_backend
+                   pegnav_broken_no_entry
                    pegnav_broken_bad_abi pegnav_broken_bad_layout pegnav_broken_newer_minor)
 endif()

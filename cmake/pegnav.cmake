@@ -43,16 +43,20 @@ function(pegnav_add_tests name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pegnav_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:"
+  # "-w NoTests": a ctest whose filter matches no test case fails instead of passing empty
+  # (a ';' in a test name splits it into two filters that match nothing).
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests
     PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
 endfunction()
 
-# pegnav_add_plugin(SOURCES ... [DEPS ...] [TEST_ONLY] [OUTPUT_DIR dir])
+# pegnav_add_plugin(SOURCES ... [DEPS ...] [TEST_ONLY | BACKEND] [OUTPUT_DIR dir])
 # Builds the plugin described by ./manifest.yaml (name, kind, version, summary) as
 # pegnav_<name>.so. The registration file writes PEGNAV_PLUGIN(Type); name, version and kind
 # come from the manifest, and the kind is checked against the concept the type models.
+# BACKEND: the heavy half of a plugin whose registered .so loads it on first use
+# (core/plugin_backend.hpp); it goes to lib/pegnav/backends, which the registry never scans.
 function(pegnav_add_plugin)
-  cmake_parse_arguments(P "TEST_ONLY" "OUTPUT_DIR" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(P "TEST_ONLY;BACKEND" "OUTPUT_DIR" "SOURCES;DEPS" ${ARGN})
   set(manifest ${CMAKE_CURRENT_SOURCE_DIR}/manifest.yaml)
   if(NOT EXISTS ${manifest})
     message(FATAL_ERROR "${CMAKE_CURRENT_SOURCE_DIR}: plugin folder without manifest.yaml")
@@ -74,6 +78,9 @@ function(pegnav_add_plugin)
     message(FATAL_ERROR "${manifest}: kind '${m_kind}' is not one of map_source, graph_extractor, frontier_policy, motion_controller")
   endif()
   set(t pegnav_plugin_${m_name})
+  if(P_BACKEND)
+    set(t pegnav_backend_${m_name})
+  endif()
   add_library(${t} MODULE ${P_SOURCES})
   target_link_libraries(${t} PRIVATE pegnav::core ${P_DEPS})
   target_compile_definitions(${t} PRIVATE
@@ -81,6 +88,10 @@ function(pegnav_add_plugin)
     PEGNAV_PLUGIN_KIND=${m_kind})
   if(P_OUTPUT_DIR)
     set(dir ${P_OUTPUT_DIR})
+  elseif(P_BACKEND)
+    set(dir ${PROJECT_BINARY_DIR}/lib/pegnav/backends)
+    set_property(GLOBAL APPEND PROPERTY PEGNAV_PLUGINS ${t})
+    install(TARGETS ${t} LIBRARY DESTINATION lib/pegnav/backends)
   elseif(P_TEST_ONLY)
     set(dir ${PEGNAV_TEST_PLUGIN_DIR})
   else()

@@ -37,7 +37,7 @@ TEST_CASE("roadmap edges carry their length", "[core][roadmap]") {
   CHECK(g[b].category == NodeCategory::frontier);
 }
 
-TEST_CASE("angles wrap to (-pi, pi]", "[core][types]") {
+TEST_CASE("angles wrap into the interval from -pi (open) to pi (closed)", "[core][types]") {
   CHECK(wrap_angle(3 * M_PI) == Approx(M_PI));
   CHECK(wrap_angle(-M_PI) == Approx(M_PI));
   CHECK(wrap_angle(0.5) == Approx(0.5));

@@ -5,7 +5,9 @@
 #include "built_plugins.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <string>
 
 #include "pegnav/core/frontier_policy.hpp"
 #include "pegnav/core/graph_extractor.hpp"
@@ -204,4 +206,32 @@ TEST_CASE("map sources give the same scenario for the same seed", "[conformance]
     CHECK_FALSE(a->goals.empty());
     CHECK(a->ground_truth.at(a->start.position()) == Cell::free);
   }
+}
+
+namespace {
+/// Whether a shared object whose path contains `part` is mapped into this process.
+bool mapped(const std::string& part) {
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (line.find(part) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("scanning does not load LibTorch, creating the learned policy does", "[conformance]") {
+  // Run in its own process (ctest runs one test case per process): nothing created before.
+  const bool before = mapped("libtorch");
+  Registry reg;
+  reg.scan({PEGNAV_PLUGIN_DIR});
+  const auto* info = reg.find(PluginKind::frontier_policy, "learned");
+  if (!info) {
+    WARN("no learned plugin in this build (PEGNAV_WITH_TORCH=OFF)");
+    return;
+  }
+  CHECK_FALSE(info->params_doc.empty());  // described without the backend
+  if (!before) CHECK_FALSE(mapped("libtorch"));
+  auto p = reg.create<FrontierPolicyInterface>(defaults(*info));
+  REQUIRE(p);
+  CHECK(mapped("pegnav/backends/pegnav_learned.so"));
+  CHECK(mapped("libtorch"));
 }

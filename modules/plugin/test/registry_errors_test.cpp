@@ -53,8 +53,24 @@ TEST_CASE("scan records every refusal and keeps the good plugins", "[registry]")
   Registry reg;
   reg.scan({test_dir, test_dir / "missing_subdir"});
   CHECK(reg.problems().size() == 5);  // no_entry, bad_abi, bad_layout, newer_minor, garbage
-  REQUIRE(reg.plugins().size() == 1);
-  CHECK(reg.plugins()[0].name == "throwing_factory");
+  REQUIRE(reg.plugins().size() == 2);
+  CHECK(reg.find(PluginKind::frontier_policy, "throwing_factory"));
+  CHECK(reg.find(PluginKind::frontier_policy, "orphan_backend"));
+}
+
+TEST_CASE("a split plugin without its backend lists, but creating it names the backend",
+          "[registry]") {
+  Registry reg;
+  REQUIRE(reg.load(test_dir / "pegnav_orphan_backend.so"));
+  ParamBlock b;
+  b.plugin = "orphan_backend";
+  b.path = "navigator.frontier_policy";
+  auto p = reg.create<FrontierPolicyInterface>(b);
+  REQUIRE_FALSE(p);
+  CHECK(p.error().code == Errc::plugin);
+  CHECK_THAT(p.error().message, Catch::Contains("backends/pegnav_orphan_backend.so") &&
+                                    Catch::Contains("cannot be loaded") &&
+                                    Catch::Contains("pegnav_orphan_backend.so (orphan_backend)"));
 }
 
 TEST_CASE("a factory that throws reports an error and the host survives", "[registry]") {

@@ -154,7 +154,7 @@ TEST_CASE("path_extended builds G_p by its definition", "[roadmap][extractors]")
   CHECK(vertex_edges(*in2).size() == in->edges.size());
 }
 
-TEST_CASE("features are (d, theta, c) normalised into [-1, 1]", "[roadmap][extractors]") {
+TEST_CASE("features are (d, theta, c) normalised into -1..1", "[roadmap][extractors]") {
   const Point2 goal{10.0, 0.0};
   CHECK(goal_distance_feature(goal, goal, 160.0) == -1.0f);
   CHECK(goal_distance_feature({-70.0, 0.0}, goal, 160.0) == Approx(0.0));

@@ -58,7 +58,7 @@ std::size_t rows(const fs::path& csv) {
 
 }  // namespace
 
-TEST_CASE("train: a short run writes checkpoints, model, curves; --resume continues",
+TEST_CASE("train: a short run writes checkpoints, model, curves, and --resume continues",
           "[train][trainer]") {
   Dir d("run");
   TrainOptions o;

@@ -133,6 +133,12 @@ PEGNAV_ABI_NAMESPACE_END
   PEGNAV_PLUGIN_AS(Type, PEGNAV_PLUGIN_NAME, PEGNAV_PLUGIN_VERSION)
 
 #define PEGNAV_PLUGIN_AS(Type, Name, Version)                                               \
+  PEGNAV_PLUGIN_ENTRY(Type, Name, Version, &::pegnav::detail::plugin_create<Type>,            \
+                      &::pegnav::detail::plugin_destroy<Type>)
+
+/// The entry symbol itself, with the given factory pair (core/plugin_backend.hpp passes one
+/// that forwards to a backend).
+#define PEGNAV_PLUGIN_ENTRY(Type, Name, Version, Create, Destroy)                           \
   static_assert(sizeof(Name) > 1, "plugin name must not be empty");                          \
   extern "C" PEGNAV_EXPORT const pegnav_plugin_entry_t pegnav_plugin_entry = {              \
       PEGNAV_ABI_MAJOR,                                                                      \
@@ -143,7 +149,7 @@ PEGNAV_ABI_NAMESPACE_END
       Name,                                                                                  \
       Version,                                                                               \
       ::pegnav::capabilities_of<Type>(),                                                     \
-      &::pegnav::detail::plugin_create<Type>,                                                \
-      &::pegnav::detail::plugin_destroy<Type>,                                               \
+      Create,                                                                                \
+      Destroy,                                                                               \
       &::pegnav::detail::plugin_describe<Type>,                                              \
   }
