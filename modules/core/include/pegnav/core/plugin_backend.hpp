@@ -4,7 +4,7 @@
 /// heavy half (the same type registered with PEGNAV_PLUGIN, built with
 /// `pegnav_add_plugin(... BACKEND)` into lib/pegnav/backends/pegnav_<name>.so) is loaded when
 /// the first instance is created. The learned policy is split so: a command that never creates
-/// it does not load LibTorch (0.9 s and 160 MB per process otherwise).
+/// it does not load LibTorch (0.9 s and 165 MB per process otherwise).
 ///
 /// In the registration file of the light half (which must not link the heavy dependencies):
 ///   PEGNAV_PLUGIN_WITH_BACKEND(Type);
@@ -44,7 +44,8 @@ inline Backend load_backend(const void* anchor, const char* name, std::uint32_t 
     b.error = "backend " + file.string() + " cannot be loaded: " + (why ? why : "dlopen failed");
     return b;
   }
-  const auto* e = static_cast<const pegnav_plugin_entry_t*>(dlsym(handle, PEGNAV_PLUGIN_ENTRY_SYMBOL));
+  const auto* e =
+      static_cast<const pegnav_plugin_entry_t*>(dlsym(handle, PEGNAV_PLUGIN_ENTRY_SYMBOL));
   if (!e || e->abi_major != PEGNAV_ABI_MAJOR || e->abi_minor != PEGNAV_ABI_MINOR ||
       e->entry_size != sizeof(pegnav_plugin_entry_t) || e->layout != layout_fingerprint() ||
       e->kind != kind || !e->name || std::strcmp(e->name, name) != 0 || !e->create ||
