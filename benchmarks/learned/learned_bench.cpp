@@ -108,14 +108,15 @@ void BM_planner_inputs(benchmark::State& st) {
   state.robot = sc->start;
   state.robot_vertex = 0;
   state.goal = sc->goals.front();
-  learned::PlannerInputs planner;
+  learned::PlannerInputs planner(st.range(0));
   for (auto _ : st) {
     planner.reset();  // a new belief each decision
     benchmark::DoNotOptimize(planner.augment(*in, state));
   }
   st.counters["cells"] = static_cast<double>(belief.width()) * belief.height();
 }
-BENCHMARK(BM_planner_inputs)->Unit(benchmark::kMillisecond);
+// The argument is the planner_inputs level (2 adds the layout columns).
+BENCHMARK(BM_planner_inputs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_sac_update(benchmark::State& st) {
   policies::tune_allocator_for_torch();

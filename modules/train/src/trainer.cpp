@@ -157,7 +157,8 @@ struct Worker {
                       const TrainParams& tp) {
     log.clear();
     const bool planned = agent.network().planner_inputs != 0;
-    if (planned && !planner) planner = std::make_unique<learned::PlannerInputs>();
+    if (planned && !planner)
+      planner = std::make_unique<learned::PlannerInputs>(agent.network().planner_inputs);
     auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
         LearnerPolicy(&agent, greedy, &log, planned ? planner.get() : nullptr));
     pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(

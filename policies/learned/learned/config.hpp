@@ -11,8 +11,15 @@
 
 namespace pegnav::learned {
 
-/// Columns the planner inputs append (learned/planner_inputs.hpp).
+/// Columns the planner inputs append at level 1 (learned/planner_inputs.hpp).
 inline constexpr std::int64_t planner_feature_count = 4;
+/// Columns level 2 appends after those: the layout of the belief around each node.
+inline constexpr std::int64_t layout_feature_count = 4;
+
+/// Input columns appended for a `planner_inputs` level (0, 1 or 2).
+constexpr std::int64_t planner_columns(std::int64_t level) {
+  return (level >= 1 ? planner_feature_count : 0) + (level >= 2 ? layout_feature_count : 0);
+}
 
 /// Network sizes. Stored in every weights file, so a file rebuilds the network it was made by.
 struct NetworkConfig {
@@ -24,7 +31,8 @@ struct NetworkConfig {
   std::int64_t hops = 7;             ///< receptive field of the node encoder (edges)
   std::int64_t features = feature::count;  ///< input feature columns used
   /// 1: the policy appends the planner columns (learned/planner_inputs.hpp) before the
-  /// network reads its `features` columns; 0: the paper's inputs only.
+  /// network reads its `features` columns; 2: also the layout columns; 0: the paper's inputs
+  /// only.
   std::int64_t planner_inputs = 0;
 
   static auto fields() {
@@ -43,11 +51,12 @@ struct NetworkConfig {
         param("features", &C::features, "input feature columns used").in(1, 64),
         param("planner_inputs", &C::planner_inputs,
               "1: append the planner columns (roadmap distance, optimistic geodesic, "
-              "excess, unknown part)")
-            .in(0, 1)};
+              "excess, unknown part); 2: also the layout columns (unknown and occupied "
+              "fractions around the node)")
+            .in(0, 2)};
   }
   Result<void> validate() const {
-    const std::int64_t available = feature::count + (planner_inputs ? planner_feature_count : 0);
+    const std::int64_t available = feature::count + planner_columns(planner_inputs);
     if (features > available)
       return make_error(Errc::invalid_input,
                         "features (" + std::to_string(features) + ") exceeds the " +

@@ -10,8 +10,20 @@
 ///   column 6: metres of that optimistic path through cells the belief does not know yet
 ///             (how much of column 4 is an assumption rather than known free space)
 ///
+/// Level 2 (`planner_inputs: 2`) appends the layout of the belief around each node, counted
+/// over the square of cells within `near` (2 m) and `far` (6 m) of it, cells outside the grid
+/// counting as occupied:
+///
+///   column 7: fraction of unknown cells within `near`
+///   column 8: fraction of occupied cells within `near`
+///   column 9: fraction of unknown cells within `far`
+///   column 10: fraction of occupied cells within `far`
+///
+/// (a frontier at a room's open side, at a corridor's end and in a sensor shadow differ here,
+/// and the optimistic geodesic does not tell them apart).
+///
 /// Distances map to [-1, 1] like the goal distance (2 min(d / scale, 1) - 1; +inf -> 1), the
-/// excess with its own, smaller scale. With these the network can express the optimistic
+/// excess with its own, smaller scale; fractions f to 2 f - 1. With these the network can express the optimistic
 /// planner's choice (argmin of column 5) and learn where to deviate from it, e.g. by how much
 /// of a route is still unknown.
 /// docs/learned.md, "Inputs".
@@ -28,13 +40,17 @@ struct PlannerInputParams {
   double clearance = 0.25;        ///< geodesic obstacle inflation (m), the optimistic planner's
   double distance_scale = 160.0;  ///< metres mapped to 1 (the extractors' goal_distance_scale)
   double excess_scale = 20.0;     ///< metres of excess mapped to 1
+  double near = 2.0;              ///< layout window half-size (m), level 2
+  double far = 6.0;               ///< layout window half-size (m), level 2
 };
 
 class PlannerInputs {
  public:
-  explicit PlannerInputs(PlannerInputParams p = {}) : p_(p) {}
+  /// `level` 1 or 2 (the network config's `planner_inputs`).
+  explicit PlannerInputs(std::int64_t level = 1, PlannerInputParams p = {})
+      : level_(level), p_(p) {}
 
-  /// `in` with `planner_feature_count` columns appended after its first `feature::count`
+  /// `in` with `planner_columns(level)` columns appended after its first `feature::count`
   /// ones. Needs `state.belief`; fails (invalid_input) without it.
   Result<PolicyInput> augment(const PolicyInput& in, const NavState& state);
   /// Geodesic fields computed so far (one per belief content).
@@ -42,6 +58,7 @@ class PlannerInputs {
   void reset() noexcept { cache_.clear(); }
 
  private:
+  std::int64_t level_;
   PlannerInputParams p_;
   policies::GoalFieldCache cache_;
 };

@@ -62,7 +62,8 @@ LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
   if (!actor) throw ErrorException(make_error(Errc::invalid_input,
                                               "learned policy: " + actor.error().message));
   impl_->actor = *actor;
-  if (impl_->actor->config.planner_inputs) impl_->planner.emplace();
+  if (impl_->actor->config.planner_inputs)
+    impl_->planner.emplace(impl_->actor->config.planner_inputs);
 }
 
 LearnedPolicy::LearnedPolicy(LearnedPolicy&&) noexcept = default;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace pegnav::learned {
 
@@ -56,6 +57,27 @@ double unknown_metres(const DistanceField& field, const OccupancyGrid& belief, P
   return metres;
 }
 
+/// Fractions of unknown and of occupied cells in the square of half-size `half` (m) around p;
+/// cells outside the grid count as occupied.
+std::pair<float, float> layout(const OccupancyGrid& belief, Point2 p, double half) {
+  const CellIndex c = belief.to_cell(p);
+  const int n = static_cast<int>(std::round(half / belief.resolution()));
+  std::size_t unknown = 0, occupied = 0;
+  for (int y = c.y - n; y <= c.y + n; ++y)
+    for (int x = c.x - n; x <= c.x + n; ++x) {
+      const CellIndex q{x, y};
+      if (!belief.contains(q)) {
+        ++occupied;
+        continue;
+      }
+      const Cell v = belief.at(q);
+      unknown += v == Cell::unknown;
+      occupied += v == Cell::occupied;
+    }
+  const auto all = static_cast<float>((2 * n + 1) * (2 * n + 1));
+  return {static_cast<float>(unknown) / all, static_cast<float>(occupied) / all};
+}
+
 }  // namespace
 
 Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState& state) {
@@ -79,7 +101,7 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
 
   PolicyInput out = in;
   const Eigen::Index n = in.features.rows();
-  out.features = FeatureMatrix(n, feature::count + planner_feature_count);
+  out.features = FeatureMatrix(n, feature::count + planner_columns(level_));
   out.features.leftCols(feature::count) = in.features.leftCols(feature::count);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& c = costs[static_cast<std::size_t>(i)];
@@ -90,6 +112,15 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
     out.features(i, feature::count + 3) = unit(
         unknown_metres(field, *state.belief, in.positions[static_cast<std::size_t>(i)], search),
         p_.distance_scale);
+    if (level_ < 2) continue;
+    const Point2 p = in.positions[static_cast<std::size_t>(i)];
+    const auto [u_near, o_near] = layout(*state.belief, p, p_.near);
+    const auto [u_far, o_far] = layout(*state.belief, p, p_.far);
+    constexpr Eigen::Index base = feature::count + planner_feature_count;
+    out.features(i, base + 0) = 2.0f * u_near - 1.0f;
+    out.features(i, base + 1) = 2.0f * o_near - 1.0f;
+    out.features(i, base + 2) = 2.0f * u_far - 1.0f;
+    out.features(i, base + 3) = 2.0f * o_far - 1.0f;
   }
   return out;
 }

@@ -29,11 +29,11 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-/// Writes a small untrained actor that reads the planner inputs; returns its file.
-std::string planner_model(const fs::path& dir, std::uint64_t seed) {
+/// Writes a small untrained actor that reads the planner inputs of `level`; returns its file.
+std::string planner_model(const fs::path& dir, std::uint64_t seed, std::int64_t level = 1) {
   NetworkConfig c{16, 2};
-  c.planner_inputs = 1;
-  c.features = feature::count + planner_feature_count;
+  c.planner_inputs = level;
+  c.features = feature::count + planner_columns(level);
   torch::manual_seed(seed);
   const std::string file = (dir / ("planner_" + std::to_string(seed) + ".pt")).string();
   REQUIRE(save_actor(Actor(c), file).ok());
@@ -92,6 +92,36 @@ TEST_CASE("planner inputs: a known route has no unknown part", "[learned][planne
   CHECK((out->features.col(feature::count + 3).array() == -1.0f).all());
 }
 
+TEST_CASE("planner inputs at level 2 append the layout around each node",
+          "[learned][planner]") {
+  WallWorld w;
+  PlannerInputs one(1), two(2);
+  auto a = one.augment(w.in, w.state);
+  auto b = two.augment(w.in, w.state);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  const FeatureMatrix& f = b->features;
+  REQUIRE(f.cols() == feature::count + planner_feature_count + layout_feature_count);
+  CHECK((f.leftCols(a->features.cols()).array() == a->features.array()).all());
+  CHECK(f.minCoeff() >= -1.0f);
+  CHECK(f.maxCoeff() <= 1.0f);
+  const int base = feature::count + planner_feature_count;
+  const int u_near = base, o_near = base + 1, u_far = base + 2, o_far = base + 3;
+  // The robot (5, 10): known free all around within 2 m; within 6 m the square reaches past
+  // the grid's left border (x < 0), which counts as occupied.
+  CHECK(f(0, u_near) == -1.0f);
+  CHECK(f(0, o_near) == -1.0f);
+  CHECK(f(0, u_far) == -1.0f);
+  CHECK((f(0, o_far) + 1.0f) / 2.0f == Approx(5.0 / 61.0).margin(1e-4));
+  // Frontier A (13, 10): the 21 x 21 cells within 2 m take in one column of the wall.
+  CHECK(f(1, u_near) == -1.0f);
+  CHECK((f(1, o_near) + 1.0f) / 2.0f == Approx(1.0 / 21.0).margin(1e-4));
+  // Frontier B (13, 18.5): past the wall's end, the unknown begins within 2 m; its 6 m square
+  // runs 4.5 m past the grid's top (y > 20), so more of it counts as occupied than A's.
+  CHECK(f(2, u_near) > -1.0f);
+  CHECK(f(2, o_far) > f(1, o_far) + 0.5f);
+}
+
 TEST_CASE("planner inputs refuse a state without a belief", "[learned][planner]") {
   WallWorld w;
   w.state.belief = nullptr;
@@ -111,6 +141,9 @@ TEST_CASE("network config: the planner columns must be switched on to be read",
   CHECK(c.validate().ok());
   c.features += 1;
   CHECK_FALSE(c.validate().ok());
+  c.planner_inputs = 2;
+  c.features = feature::count + planner_feature_count + layout_feature_count;
+  CHECK(c.validate().ok());
 }
 
 TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]") {
@@ -131,6 +164,11 @@ TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]
   const auto probs = policy.probabilities(*full);
   CHECK(*a == static_cast<std::size_t>(std::max_element(probs.begin(), probs.end()) -
                                        probs.begin()));
+  // A level-2 model appends the layout columns too.
+  p.weights = planner_model(dir.path, 6, 2);
+  policies::LearnedPolicy layout(p);
+  CHECK(layout.reads_planner_inputs());
+  CHECK(layout.select(w.in, PolicyContext{&w.state, nullptr}).ok());
   // A paper-inputs model reads the graph as it comes.
   REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir.path / "paper.pt").string()).ok());
   p.weights = (dir.path / "paper.pt").string();

@@ -97,8 +97,9 @@ struct TrainParams {
         param("frontier_layers", &P::frontier_layers, "frontier encoder layers").in(0, 16),
         param("hops", &P::hops, "node encoder receptive field (edges)").in(1, 64),
         param("planner_inputs", &P::planner_inputs,
-              "1: the network also reads the planner columns (learned/planner_inputs.hpp)")
-            .in(0, 1)};
+              "1: the network also reads the planner columns, 2: and the layout columns "
+              "(learned/planner_inputs.hpp)")
+            .in(0, 2)};
   }
   Result<void> validate() const { return network().validate(); }
   learned::NetworkConfig network() const {
@@ -110,7 +111,7 @@ struct TrainParams {
     c.frontier_layers = frontier_layers;
     c.hops = hops;
     c.planner_inputs = planner_inputs;
-    c.features = feature::count + (planner_inputs ? learned::planner_feature_count : 0);
+    c.features = feature::count + learned::planner_columns(planner_inputs);
     return c;
   }
   SacParams sac() const {
