@@ -139,10 +139,11 @@ struct Worker {
     return w;
   }
 
-  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown).
+  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown),
+  /// with the robot's clearance, as the episode's shortest path.
   std::vector<double> potentials(const Scenario& s, const TrainParams& tp) {
     if (tp.shaping != "geodesic" || s.goals.empty()) return {};
-    constexpr double clearance = 0.25;
+    const double clearance = pipeline.params.robot_radius;
     const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
     const double search = policies::field_search_radius(clearance, s.ground_truth);
     std::vector<double> phi;
