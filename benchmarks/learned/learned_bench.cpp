@@ -129,7 +129,7 @@ void BM_sac_update(benchmark::State& st) {
   for (int i = 0; i < 512; ++i) {
     const std::int64_t f = agent.network().features;
     auto s = graph(size(rng), rng(), f), n = graph(size(rng), rng(), f);
-    replay.push({s, 0, -0.1, n, i % 20 == 0});
+    replay.push({s, 0, -0.1, n, i % 20 == 0, {}});
   }
   for (auto _ : st) benchmark::DoNotOptimize(agent.update(replay.sample(32, rng)));
   st.counters["updates/s"] = benchmark::Counter(static_cast<double>(st.iterations()),

@@ -89,6 +89,47 @@ double field_distance(const DistanceField& field, const OccupancyGrid& grid, Poi
   return best;
 }
 
+double unknown_metres(const DistanceField& field, const OccupancyGrid& belief, Point2 p,
+                      double search) {
+  static constexpr int moves[16][2] = {{1, 0},  {-1, 0}, {0, 1},  {0, -1}, {1, 1},   {1, -1},
+                                       {-1, 1}, {-1, -1}, {2, 1}, {2, -1}, {-2, 1}, {-2, -1},
+                                       {1, 2},  {1, -2},  {-1, 2}, {-1, -2}};
+  const double res = belief.resolution();
+  const CellIndex c0 = belief.to_cell(p);
+  const int n = static_cast<int>(std::ceil(search / res));
+  CellIndex c{0, 0};
+  double best = inf;
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx) {
+      const CellIndex q{c0.x + dx, c0.y + dy};
+      if (!field.reachable(q) || distance(p, belief.center(q)) > search) continue;
+      if (field.at(q) < best) {
+        best = field.at(q);
+        c = q;
+      }
+    }
+  if (!std::isfinite(best)) return inf;
+  auto unknown = [&](CellIndex q) { return belief.at(q) == Cell::unknown ? 1.0 : 0.0; };
+  double metres = 0.0;
+  const long limit = 4L * (belief.width() + belief.height()) + 16;
+  for (long step = 0; step < limit; ++step) {
+    const float here = field.at(c);
+    CellIndex next = c;
+    float low = here;
+    for (const auto& m : moves) {
+      const CellIndex q{c.x + m[0], c.y + m[1]};
+      if (field.at(q) < low) {
+        low = field.at(q);
+        next = q;
+      }
+    }
+    if (next == c) break;  // the goal's cell (or a local minimum)
+    metres += 0.5 * (unknown(c) + unknown(next)) * distance(belief.center(c), belief.center(next));
+    c = next;
+  }
+  return metres;
+}
+
 std::vector<NodeCost> node_costs(const PolicyInput& in, const NavState& state,
                                  const DistanceField& field, const OccupancyGrid& grid,
                                  double search) {
@@ -110,13 +151,18 @@ std::vector<NodeCost> node_costs(const PolicyInput& in, const NavState& state,
 
 std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
                                const DistanceField& field, const OccupancyGrid& grid,
-                               double search) {
+                               double search, double unknown_weight,
+                               const OccupancyGrid* belief) {
   const Point2 robot = state.robot.position();
   const std::vector<NodeCost> costs = node_costs(in, state, field, grid, search);
+  const bool weighted = unknown_weight > 0.0 && belief;
   std::size_t best = 0;
   double best_cost = inf;
   for (std::size_t a = 0; a < in.action_indices.size(); ++a) {
-    const double cost = costs[static_cast<std::size_t>(in.action_indices[a])].total();
+    const auto node = static_cast<std::size_t>(in.action_indices[a]);
+    double cost = costs[node].total();
+    if (weighted && cost < inf)
+      cost += unknown_weight * unknown_metres(field, *belief, in.positions[node], search);
     if (cost < best_cost) {
       best_cost = cost;
       best = a;

@@ -60,6 +60,13 @@ class GoalFieldCache {
 double field_distance(const DistanceField& field, const OccupancyGrid& grid, Point2 p,
                       double search);
 
+/// Metres of the path from `p` down the field (steepest descent over the 16 neighbours the
+/// field was computed on, from the best cell within `search` of p) that run through cells
+/// `belief` does not know: how much of an optimistic route is only assumed free. +inf when p
+/// does not reach the field.
+double unknown_metres(const DistanceField& field, const OccupancyGrid& belief, Point2 p,
+                      double search);
+
 /// The `search` radius the policies pass to `field_distance`: the clearance plus 1.5 cells, so
 /// a node inside the inflated border still finds a free cell.
 inline double field_search_radius(double clearance, const OccupancyGrid& grid) {
@@ -85,8 +92,12 @@ std::vector<NodeCost> node_costs(const PolicyInput& in, const NavState& state,
 /// without a roadmap vertex use their straight distance to the robot instead. When every cost
 /// is infinite (goal cut off in the grid, or no roadmap route) it falls back to the Euclidean
 /// sum |a - robot| + |goal - a| so the robot still moves.
+/// With `unknown_weight` w > 0 and a `belief`, each action's cost adds
+/// w * unknown_metres(field, *belief, a): a route that is only assumed free counts (1 + w)
+/// times its length.
 std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
                                const DistanceField& field, const OccupancyGrid& grid,
-                               double search);
+                               double search, double unknown_weight = 0.0,
+                               const OccupancyGrid* belief = nullptr);
 
 }  // namespace pegnav::policies

@@ -23,10 +23,15 @@ class Optimistic {
 
   struct Params {
     double clearance = 0.25;
+    double unknown_weight = 0.0;
     static auto fields() {
       return std::tuple{param("clearance", &Params::clearance,
                               "obstacle inflation of the geodesic, the robot radius (m)")
-                            .in(0.0, 5.0)};
+                            .in(0.0, 5.0),
+                        param("unknown_weight", &Params::unknown_weight,
+                              "extra cost per metre of the route through unknown cells "
+                              "(0: the free-space assumption)")
+                            .in(0.0, 10.0)};
     }
   };
 
@@ -41,7 +46,8 @@ class Optimistic {
     const DistanceField& field = cache_.get(*ctx.state->belief, ctx.state->goal, p_.clearance,
                                             /*unknown_as_free=*/true);
     return select_by_geodesic(in, *ctx.state, field, cache_.grid(),
-                              field_search_radius(p_.clearance, cache_.grid()));
+                              field_search_radius(p_.clearance, cache_.grid()),
+                              p_.unknown_weight, ctx.state->belief);
   }
   void reset(std::uint64_t) { cache_.clear(); }
 

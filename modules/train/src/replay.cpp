@@ -13,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char magic[8] = {'P', 'G', 'N', 'V', 'R', 'P', 'L', '1'};
+/// Version 2 adds each transition's oracle costs; version-1 files still load (without them).
+constexpr char magic[8] = {'P', 'G', 'N', 'V', 'R', 'P', 'L', '2'};
+constexpr char magic_v1[8] = {'P', 'G', 'N', 'V', 'R', 'P', 'L', '1'};
 constexpr std::uint64_t no_graph = std::numeric_limits<std::uint64_t>::max();
 
 class Writer {
@@ -131,6 +133,8 @@ Result<void> ReplayBuffer::save(const fs::path& file) const {
       w.put(order[i]->reward);
       w.put(static_cast<std::uint8_t>(order[i]->done ? 1 : 0));
       w.put(refs[i][1]);
+      w.put(static_cast<std::uint64_t>(order[i]->oracle_cost.size()));
+      w.put_array(order[i]->oracle_cost.data(), order[i]->oracle_cost.size());
     }
     out.flush();
     if (!out) return make_error(Errc::io, tmp.string() + ": write failed (disk full?)");
@@ -151,7 +155,9 @@ Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capaci
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Reader r(bytes);
   char head[sizeof magic];
-  if (!r.get_array(head, sizeof head) || std::memcmp(head, magic, sizeof magic) != 0)
+  if (!r.get_array(head, sizeof head)) return corrupt("wrong magic: not written by pegnav train");
+  const bool v1 = std::memcmp(head, magic_v1, sizeof magic) == 0;
+  if (!v1 && std::memcmp(head, magic, sizeof magic) != 0)
     return corrupt("wrong magic: not written by pegnav train");
   std::uint64_t n_graphs = 0;
   if (!r.get(n_graphs)) return corrupt("truncated header");
@@ -170,7 +176,8 @@ Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capaci
     std::uint64_t state = 0, action = 0, next = 0;
     std::uint8_t done = 0;
     Transition t;
-    if (!r.get(state) || !r.get(action) || !r.get(t.reward) || !r.get(done) || !r.get(next))
+    if (!r.get(state) || !r.get(action) || !r.get(t.reward) || !r.get(done) || !r.get(next) ||
+        (!v1 && !read_vector(r, t.oracle_cost)))
       return corrupt("truncated in transition " + std::to_string(i));
     const std::string at = "transition " + std::to_string(i) + ": ";
     if (state >= graphs.size()) return corrupt(at + "state refers to no policy graph");
@@ -181,6 +188,8 @@ Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capaci
     t.next = next == no_graph ? nullptr : graphs[next];
     t.done = done == 1;
     if (action >= t.state->action_count()) return corrupt(at + "action out of range");
+    if (!t.oracle_cost.empty() && t.oracle_cost.size() != t.state->action_count())
+      return corrupt(at + "oracle costs do not match the actions");
     if (!t.done && !t.next) return corrupt(at + "no next state although not done");
     t.action = static_cast<std::size_t>(action);
     out.push(std::move(t));

@@ -75,8 +75,37 @@ namespace {
 struct Chunk {
   GraphBatch s, n;
   torch::Tensor r, nd, a;
+  torch::Tensor teacher;  ///< [B, N] target distribution over nodes; undefined without costs
+  torch::Tensor taught;   ///< [B] 1 where the transition has a teacher row
   double weight = 0.0;  ///< share of the batch
 };
+
+/// The teacher's distribution softmax(-(y - min y) / T) over each transition's action nodes
+/// (0 elsewhere), from its `oracle_cost` y. Rows without usable costs get `taught` 0.
+void teacher_rows(std::span<const Transition* const> ts, Chunk& c, double temperature) {
+  const auto B = static_cast<std::int64_t>(ts.size());
+  const std::int64_t N = c.s.action_mask.size(1);
+  std::vector<float> target(static_cast<std::size_t>(B * N), 0.0f), taught(ts.size(), 0.0f);
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const auto& y = ts[i]->oracle_cost;
+    const auto& nodes = c.s.action_nodes[i];
+    if (y.size() != nodes.size()) continue;
+    const float best = *std::min_element(y.begin(), y.end());
+    if (!std::isfinite(best)) continue;
+    double sum = 0.0;
+    std::vector<double> w(y.size());
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      w[k] = std::isfinite(y[k]) ? std::exp(-(y[k] - best) / temperature) : 0.0;
+      sum += w[k];
+    }
+    for (std::size_t k = 0; k < y.size(); ++k)
+      target[i * static_cast<std::size_t>(N) + static_cast<std::size_t>(nodes[k])] +=
+          static_cast<float>(w[k] / sum);
+    taught[i] = 1.0f;
+  }
+  c.teacher = torch::from_blob(target.data(), {B, N}, torch::kFloat32).clone();
+  c.taught = torch::from_blob(taught.data(), {B}, torch::kFloat32).clone();
+}
 
 }  // namespace
 
@@ -112,6 +141,8 @@ UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
     c.nd = torch::from_blob(not_done.data(), {B}, torch::kFloat32).clone();
     c.a = torch::from_blob(action.data(), {B, 1}, torch::kInt64).clone();
     c.weight = static_cast<double>(B) / static_cast<double>(batch.size());
+    if (m.params.oracle_weight > 0.0)
+      teacher_rows(std::span(batch).subspan(lo, hi - lo), c, m.params.oracle_temperature);
     chunks.push_back(std::move(c));
   }
   const double alpha = m.log_alpha.exp().item<double>();
@@ -151,9 +182,16 @@ UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
     const auto mask = c.s.action_mask.to(torch::kFloat32);
     const auto logp = learned::masked_log_softmax(m.actor(c.s), c.s.action_mask);
     const auto p = logp.exp() * mask;
-    const auto loss = (p * (alpha * logp - q_min[k])).sum(-1).mean() * c.weight;
-    loss.backward();
+    auto loss = (p * (alpha * logp - q_min[k])).sum(-1).mean() * c.weight;
     st.actor_loss += loss.item<double>();
+    if (c.teacher.defined()) {
+      // Cross-entropy to the teacher; -inf log-probabilities sit where the teacher is 0.
+      const auto ce = -(c.teacher * logp.masked_fill(~c.s.action_mask, 0.0)).sum(-1);
+      const auto aux = (ce * c.taught).mean() * c.weight;
+      st.oracle_loss += aux.item<double>();
+      loss = loss + m.params.oracle_weight * aux;
+    }
+    loss.backward();
     const auto entropy = -(p * logp).sum(-1).detach();
     const auto target = m.params.target_entropy_ratio * mask.sum(-1).log();
     alpha_term = alpha_term + (entropy - target).mean() * c.weight;

@@ -47,12 +47,19 @@ class LearnerPolicy {
     std::size_t action = 0;
     double travelled = 0.0;
     Point2 robot{};
+    std::vector<float> oracle_cost;  ///< per action; empty without a teacher
+  };
+  /// The ground-truth field from the goal the teacher's costs are read from.
+  struct Teacher {
+    const DistanceField* field = nullptr;
+    const OccupancyGrid* grid = nullptr;
+    double search = 0.0;
   };
 
   explicit LearnerPolicy(const Params&) {}
   LearnerPolicy(const SacAgent* agent, bool greedy, std::vector<Decision>* log,
-                learned::PlannerInputs* planner)
-      : agent_(agent), greedy_(greedy), log_(log), planner_(planner) {}
+                learned::PlannerInputs* planner, Teacher teacher)
+      : agent_(agent), greedy_(greedy), log_(log), planner_(planner), teacher_(teacher) {}
 
   Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
     if (!ctx.state) return make_error(Errc::internal, "trainer: no navigation state");
@@ -65,7 +72,15 @@ class LearnerPolicy {
       s = std::make_shared<const PolicyInput>(in);
     }
     const std::size_t a = policies::choose_action(agent_->probabilities(*s), greedy_, rng_);
-    log_->push_back({std::move(s), a, ctx.state->travelled, ctx.state->robot.position()});
+    std::vector<float> cost;
+    if (teacher_.field) {
+      const auto c = policies::node_costs(in, *ctx.state, *teacher_.field, *teacher_.grid,
+                                          teacher_.search);
+      for (const auto node : in.action_indices)
+        cost.push_back(static_cast<float>(c[static_cast<std::size_t>(node)].total()));
+    }
+    log_->push_back(
+        {std::move(s), a, ctx.state->travelled, ctx.state->robot.position(), std::move(cost)});
     return a;
   }
   void reset(std::uint64_t seed) {
@@ -78,6 +93,7 @@ class LearnerPolicy {
   bool greedy_ = false;
   std::vector<Decision>* log_ = nullptr;
   learned::PlannerInputs* planner_ = nullptr;
+  Teacher teacher_;
   std::mt19937_64 rng_;
 };
 static_assert(FrontierPolicy<LearnerPolicy>);
@@ -115,6 +131,7 @@ Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision
     if (!potential.empty()) t.reward += tp.gamma * (last ? 0.0 : potential[i + 1]) - potential[i];
     t.done = last && result.success;
     if (!last) t.next = log[i + 1].state;
+    t.oracle_cost = std::move(log[i].oracle_cost);
     out.transitions.push_back(std::move(t));
   }
   if (log.empty() && result.success) out.reward = tp.r_arrival + tp.w_path * result.path_length_m;
@@ -139,16 +156,21 @@ struct Worker {
     return w;
   }
 
-  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown),
-  /// with the robot's clearance, as the episode's shortest path.
-  std::vector<double> potentials(const Scenario& s, const TrainParams& tp) {
-    if (tp.shaping != "geodesic" || s.goals.empty()) return {};
+  /// The true geodesic field from the goal, with the robot's clearance, as the episode's
+  /// shortest path.
+  LearnerPolicy::Teacher truth_field(const Scenario& s) {
     const double clearance = pipeline.params.robot_radius;
     const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
-    const double search = policies::field_search_radius(clearance, s.ground_truth);
+    return {&f, &truth.grid(), policies::field_search_radius(clearance, s.ground_truth)};
+  }
+
+  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown).
+  std::vector<double> potentials(const Scenario& s, const TrainParams& tp) {
+    if (tp.shaping != "geodesic" || s.goals.empty()) return {};
+    const auto t = truth_field(s);
     std::vector<double> phi;
     for (const auto& d : log) {
-      const double g = policies::field_distance(f, truth.grid(), d.robot, search);
+      const double g = policies::field_distance(*t.field, *t.grid, d.robot, t.search);
       phi.push_back(std::isfinite(g) ? tp.w_path * g : 0.0);
     }
     return phi;
@@ -160,18 +182,22 @@ struct Worker {
     const bool planned = agent.network().planner_inputs != 0;
     if (planned && !planner)
       planner = std::make_unique<learned::PlannerInputs>(agent.network().planner_inputs);
-    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
-        LearnerPolicy(&agent, greedy, &log, planned ? planner.get() : nullptr));
-    pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
-        adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
-    pipeline.frontier_policy_info.name = "learned (training)";
-    pipeline.frontier_policy_info.kind = PluginKind::frontier_policy;
-    pipeline.frontier_policy_info.capabilities = policies::LearnedPolicy::capabilities;
     EpisodeRequest req;
     req.seed = task.seed;
     req.map_path = task.map_path;
     auto scenario = pipeline.map_source->load(req);
     if (!scenario) return std::move(scenario).error();
+    // The teacher only for training rollouts (greedy ones are evaluations).
+    const auto teacher = tp.oracle_weight > 0.0 && !greedy && !scenario->goals.empty()
+                             ? truth_field(*scenario)
+                             : LearnerPolicy::Teacher{};
+    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
+        LearnerPolicy(&agent, greedy, &log, planned ? planner.get() : nullptr, teacher));
+    pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
+        adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
+    pipeline.frontier_policy_info.name = "learned (training)";
+    pipeline.frontier_policy_info.kind = PluginKind::frontier_policy;
+    pipeline.frontier_policy_info.capabilities = policies::LearnedPolicy::capabilities;
     EpisodeResult r = run_episode(pipeline, *scenario, task.seed);
     r.map = task.map;
     r.seed = task.seed;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -49,6 +50,9 @@ std::vector<Transition> episode(int n, float tag0) {
     t.reward = -0.05 * i;
     t.done = i + 1 == n;
     if (!t.done) t.next = g[static_cast<std::size_t>(i + 1)];
+    if (i % 2 == 1)  // every other one carries oracle costs, one per action
+      for (std::size_t a = 0; a < t.state->action_count(); ++a)
+        t.oracle_cost.push_back(a == 0 ? std::numeric_limits<float>::infinity() : 3.5f * a + tag0);
     out.push_back(t);
   }
   return out;
@@ -94,6 +98,7 @@ TEST_CASE("replay files round-trip, sharing graphs", "[train][replay]") {
     CHECK(a[i]->action == b[i]->action);
     CHECK(a[i]->reward == b[i]->reward);
     CHECK(a[i]->done == b[i]->done);
+    CHECK(a[i]->oracle_cost == b[i]->oracle_cost);
     REQUIRE(bool(a[i]->next) == bool(b[i]->next));
     if (a[i]->next) CHECK(same(*a[i]->next, *b[i]->next));
   }
@@ -106,6 +111,35 @@ TEST_CASE("replay files round-trip, sharing graphs", "[train][replay]") {
   REQUIRE(small.ok());
   REQUIRE(small->size() == 2);
   CHECK(small->in_order()[1]->reward == a[4]->reward);
+}
+
+TEST_CASE("replay files of version 1 (without oracle costs) still load", "[train][replay]") {
+  TempFile f;
+  ReplayBuffer r(8);
+  for (auto t : episode(3, 0.3f)) {
+    t.oracle_cost.clear();
+    r.push(t);
+  }
+  REQUIRE(r.save(f.path).ok());
+  std::string v2;
+  {
+    std::ifstream in(f.path, std::ios::binary);
+    v2.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // Version 1: the other magic, and each 41-byte transition without its 8-byte cost count.
+  const std::size_t tail = v2.size() - 3 * 41;
+  std::string v1 = "PGNVRPL1" + v2.substr(8, tail - 8);
+  for (std::size_t i = 0; i < 3; ++i) v1 += v2.substr(tail + 41 * i, 33);
+  std::ofstream(f.path, std::ios::binary | std::ios::trunc) << v1;
+  auto back = ReplayBuffer::load(f.path, 8);
+  REQUIRE(back.ok());
+  REQUIRE(back->size() == 3);
+  const auto a = r.in_order(), b = back->in_order();
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(same(*a[i]->state, *b[i]->state));
+    CHECK(a[i]->reward == b[i]->reward);
+    CHECK(b[i]->oracle_cost.empty());
+  }
 }
 
 TEST_CASE("corrupt replay files are refused with the file named", "[train][replay]") {
@@ -138,10 +172,22 @@ TEST_CASE("corrupt replay files are refused with the file named", "[train][repla
   }
   SECTION("an action outside the state's actions") {
     std::string b = bytes;
-    // The first transition follows the graphs: its action is the 8 bytes after its state id.
-    const std::size_t first = b.size() - 3 * (8 + 8 + 8 + 1 + 8);
+    // The transitions follow the graphs: 41 bytes each (state, action, reward, done, next,
+    // cost count) plus 4 per oracle cost; the second of the three carries 3 of them (its
+    // state has 2 + 1 % 3 frontiers). The action is the 8 bytes after the state id.
+    const std::size_t first = b.size() - 3 * (8 + 8 + 8 + 1 + 8 + 8) - 3 * 4;
     b[first + 8] = '\x09';
     refused(b, "action out of range");
+  }
+  SECTION("oracle costs that do not match the actions") {
+    std::string b = bytes;
+    // The second transition's cost count (3) sits 8 bytes before its 3 floats, which end 41
+    // bytes before the file does.
+    const std::size_t count = b.size() - 41 - 3 * 4 - 8;
+    REQUIRE(b[count] == '\x03');
+    b[count] = '\x02';
+    b.erase(count + 8, 4);
+    refused(b, "oracle costs do not match the actions");
   }
   SECTION("a missing file") {
     fs::remove(f.path);

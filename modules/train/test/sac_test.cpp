@@ -70,7 +70,7 @@ TEST_CASE("SAC learns a contextual bandit over frontier features", "[train][sac]
   for (int i = 0; i < 600; ++i) {
     auto s = sample_state();
     const std::size_t a = static_cast<std::size_t>(i % 3);
-    replay.push({s, a, a == best_of(*s) ? 1.0 : 0.0, nullptr, true});
+    replay.push({s, a, a == best_of(*s) ? 1.0 : 0.0, nullptr, true, {}});
   }
   for (int k = 0; k < 400; ++k) agent.update(replay.sample(32, rng));
   int right = 0;
@@ -106,10 +106,10 @@ TEST_CASE("SAC bootstraps through the critics on a two-step chain", "[train][sac
     const std::size_t go = flip ? 0 : 1;
     const std::size_t act = static_cast<std::size_t>(i / 2 % 2);
     if (act == go)
-      replay.push({a, act, 0.0, b, false});
+      replay.push({a, act, 0.0, b, false, {}});
     else
-      replay.push({a, act, 0.5, nullptr, true});
-    replay.push({b, 0, 1.0, nullptr, true});
+      replay.push({a, act, 0.5, nullptr, true, {}});
+    replay.push({b, 0, 1.0, nullptr, true, {}});
   }
   for (int k = 0; k < 600; ++k) agent.update(replay.sample(32, rng));
   const auto a1 = star({0.5f, -0.5f}, -0.8f), a2 = star({-0.5f, 0.5f}, -0.8f);
@@ -120,9 +120,55 @@ TEST_CASE("SAC bootstraps through the critics on a two-step chain", "[train][sac
   CHECK(q[1] == Approx(0.5).margin(0.15));
 }
 
+TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not tell",
+          "[train][sac]") {
+  // Every reward is 0; the teacher's cost of a frontier is +10 m, or -10 m, times its
+  // goal-distance feature. The same agent (same seed) learns to pick the smallest feature
+  // from the first teacher and the largest from the second: the choice comes from the teacher.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  auto sample_state = [&] { return star({u(rng), u(rng), u(rng)}); };
+  auto cheapest = [](const PolicyInput& s, float sign) {
+    std::size_t b = 0;
+    for (std::size_t i = 1; i < 3; ++i)
+      if (sign * s.features(s.action_indices[i], 0) < sign * s.features(s.action_indices[b], 0))
+        b = i;
+    return b;
+  };
+  auto accuracy = [&](float sign) {
+    SacParams p;
+    p.lr_actor = p.lr_critic = 3e-3;
+    p.initial_alpha = 0.02;
+    p.oracle_weight = 1.0;
+    p.oracle_temperature = 1.0;
+    SacAgent agent(tiny(), p, 6);
+    ReplayBuffer replay(4096);
+    for (int i = 0; i < 600; ++i) {
+      Transition t{sample_state(), static_cast<std::size_t>(i % 3), 0.0, nullptr, true, {}};
+      for (const auto node : t.state->action_indices)
+        t.oracle_cost.push_back(sign * 10.0f * t.state->features(node, 0));
+      replay.push(std::move(t));
+    }
+    UpdateStats st;
+    for (int k = 0; k < 300; ++k) st = agent.update(replay.sample(32, rng));
+    CHECK(st.oracle_loss > 0.0);
+    int right = 0;
+    for (int k = 0; k < 100; ++k) {
+      const auto s = sample_state();
+      right += argmax(agent.probabilities(*s)) == cheapest(*s, sign) ? 1 : 0;
+    }
+    return right;
+  };
+  const int low = accuracy(1.0f), high = accuracy(-1.0f);
+  INFO("greedy accuracy: smallest feature " << low << "/100, largest " << high << "/100");
+  CHECK(low >= 85);
+  CHECK(high >= 85);
+}
+
 TEST_CASE("replay buffer overwrites the oldest transitions", "[train][replay]") {
   ReplayBuffer r(3);
-  for (int i = 0; i < 5; ++i) r.push({nullptr, static_cast<std::size_t>(i), 0.0, nullptr, true});
+  for (int i = 0; i < 5; ++i)
+    r.push({nullptr, static_cast<std::size_t>(i), 0.0, nullptr, true, {}});
   CHECK(r.size() == 3);
   std::mt19937_64 rng(0);
   std::set<std::size_t> seen;

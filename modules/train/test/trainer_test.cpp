@@ -2,6 +2,8 @@
 // it, and bad runs are refused with messages naming the cause.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +12,7 @@
 
 #include "built_plugins.hpp"
 #include "learned/network.hpp"
+#include "pegnav/train/replay.hpp"
 #include "pegnav/train/trainer.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.
@@ -135,10 +138,11 @@ TEST_CASE("train: a short run writes checkpoints, model, curves, and --resume co
   }
 }
 
-TEST_CASE("train: planner inputs and geodesic shaping", "[train][trainer]") {
+TEST_CASE("train: planner inputs with geodesic shaping and the teacher", "[train][trainer]") {
   Dir d("shaped");
   TrainOptions o;
-  o.config = write_config(d.path, "  planner_inputs: 1\n  shaping: geodesic\n");
+  o.config =
+      write_config(d.path, "  planner_inputs: 1\n  shaping: geodesic\n  oracle_weight: 1\n");
   o.out = d.path / "run";
   o.episodes = 4;
   o.seed = 5;
@@ -165,6 +169,16 @@ TEST_CASE("train: planner inputs and geodesic shaping", "[train][trainer]") {
     ++n;
   }
   CHECK(n == 4);
+  // Every stored transition carries the teacher's costs, one per action, in metres.
+  auto replay = ReplayBuffer::load(o.out / run_files::replay, 1000);
+  REQUIRE(replay.ok());
+  REQUIRE(replay->size() > 0);
+  for (const Transition* t : replay->in_order()) {
+    REQUIRE(t->oracle_cost.size() == t->state->action_count());
+    const float best = *std::min_element(t->oracle_cost.begin(), t->oracle_cost.end());
+    CHECK(std::isfinite(best));
+    CHECK(best > 0.0f);
+  }
 }
 
 TEST_CASE("train: bad runs are refused", "[train][trainer]") {

@@ -12,51 +12,6 @@ float unit(double d, double scale) {
   if (!std::isfinite(d)) return 1.0f;
   return static_cast<float>(2.0 * std::min(std::max(d, 0.0) / scale, 1.0) - 1.0);
 }
-/// Metres of the optimistic path from `p` to the goal that run through cells the belief does
-/// not know: steepest descent of the field over the 16 neighbours it was computed on, from the
-/// best cell within `search` of p. +inf when p does not reach the field.
-double unknown_metres(const DistanceField& field, const OccupancyGrid& belief, Point2 p,
-                      double search) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  static constexpr int moves[16][2] = {{1, 0},  {-1, 0}, {0, 1},  {0, -1}, {1, 1},   {1, -1},
-                                       {-1, 1}, {-1, -1}, {2, 1}, {2, -1}, {-2, 1}, {-2, -1},
-                                       {1, 2},  {1, -2},  {-1, 2}, {-1, -2}};
-  const double res = belief.resolution();
-  const CellIndex c0 = belief.to_cell(p);
-  const int n = static_cast<int>(std::ceil(search / res));
-  CellIndex c{0, 0};
-  double best = inf;
-  for (int dy = -n; dy <= n; ++dy)
-    for (int dx = -n; dx <= n; ++dx) {
-      const CellIndex q{c0.x + dx, c0.y + dy};
-      if (!field.reachable(q) || distance(p, belief.center(q)) > search) continue;
-      if (field.at(q) < best) {
-        best = field.at(q);
-        c = q;
-      }
-    }
-  if (!std::isfinite(best)) return inf;
-  auto unknown = [&](CellIndex q) { return belief.at(q) == Cell::unknown ? 1.0 : 0.0; };
-  double metres = 0.0;
-  const long limit = 4L * (belief.width() + belief.height()) + 16;
-  for (long step = 0; step < limit; ++step) {
-    const float here = field.at(c);
-    CellIndex next = c;
-    float low = here;
-    for (const auto& m : moves) {
-      const CellIndex q{c.x + m[0], c.y + m[1]};
-      if (field.at(q) < low) {
-        low = field.at(q);
-        next = q;
-      }
-    }
-    if (next == c) break;  // the goal's cell (or a local minimum)
-    metres += 0.5 * (unknown(c) + unknown(next)) * distance(belief.center(c), belief.center(next));
-    c = next;
-  }
-  return metres;
-}
-
 /// Fractions of unknown and of occupied cells in the square of half-size `half` (m) around p;
 /// cells outside the grid count as occupied.
 std::pair<float, float> layout(const OccupancyGrid& belief, Point2 p, double half) {
@@ -110,7 +65,7 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
     out.features(i, feature::count + 2) =
         std::isfinite(best) ? unit(c.total() - best, p_.excess_scale) : 1.0f;
     out.features(i, feature::count + 3) = unit(
-        unknown_metres(field, *state.belief, in.positions[static_cast<std::size_t>(i)], search),
+        policies::unknown_metres(field, *state.belief, in.positions[static_cast<std::size_t>(i)], search),
         p_.distance_scale);
     if (level_ < 2) continue;
     const Point2 p = in.positions[static_cast<std::size_t>(i)];

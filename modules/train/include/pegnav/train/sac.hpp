@@ -26,6 +26,11 @@ struct SacParams {
   /// Target entropy of a state = ratio * log(number of its actions).
   double target_entropy_ratio = 0.3;
   double max_grad_norm = 10.0;
+  /// Weight of the privileged auxiliary actor loss (0: plain SAC). With w > 0 the actor also
+  /// minimises w * cross-entropy(softmax(-(y - min y) / oracle_temperature), pi(.|s)) on the
+  /// transitions that carry `oracle_cost` y: a teacher that knows the map (docs/learned.md).
+  double oracle_weight = 0.0;
+  double oracle_temperature = 5.0;  ///< metres of cost per unit of logit in the teacher
 };
 
 /// One decision: state, chosen action (index into state->action_indices), reward collected
@@ -36,10 +41,15 @@ struct Transition {
   double reward = 0.0;
   std::shared_ptr<const PolicyInput> next;  ///< unused when `done`
   bool done = false;
+  /// Per action (same order as state->action_indices): the cost a clairvoyant planner gives
+  /// it, d_roadmap(robot, a) + true geodesic(a, goal), in metres (+inf: cut off). Computed by
+  /// the trainer from the ground truth, never an input of the network; empty when not used.
+  std::vector<float> oracle_cost;
 };
 
 struct UpdateStats {
   double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0, q_mean = 0.0;
+  double oracle_loss = 0.0;  ///< the auxiliary cross-entropy (0 when unused)
 };
 
 /// Counters a checkpoint carries besides the networks.

@@ -10,6 +10,10 @@
 /// the goal), computed by the trainer from the simulator's ground truth (the policy never sees
 /// it). Potential-based shaping leaves the optimal policy unchanged (Ng et al., 1999); the
 /// logged episode reward (curves.csv) is always the unshaped R.
+/// Optional teacher (`training.oracle_weight` > 0): every decision also records each action's
+/// clairvoyant cost d_roadmap(robot, a) + true geodesic(a, goal), and the actor update adds a
+/// cross-entropy towards softmax(-cost / oracle_temperature) (SacParams). Again from the
+/// ground truth, and again only a training signal: the network's inputs do not change.
 
 #include <cstdint>
 #include <filesystem>
@@ -47,6 +51,7 @@ struct TrainParams {
   // SAC.
   double gamma = 0.99, tau = 0.005, lr_actor = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
   double initial_alpha = 0.05, target_entropy_ratio = 0.3;
+  double oracle_weight = 0.0, oracle_temperature = 5.0;
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
                frontier_layers = 1, hops = 7, planner_inputs = 0;
@@ -90,6 +95,13 @@ struct TrainParams {
         param("target_entropy_ratio", &P::target_entropy_ratio,
               "target entropy = ratio * log(number of actions)")
             .in(0.0, 1.0),
+        param("oracle_weight", &P::oracle_weight,
+              "weight of the auxiliary actor loss towards a teacher that knows the map (0: "
+              "plain SAC; docs/learned.md)")
+            .in(0.0, 1e3),
+        param("oracle_temperature", &P::oracle_temperature,
+              "metres of the teacher's cost per unit of its logits")
+            .in(1e-3, 1e4),
         param("embedding", &P::embedding, "node embedding width").in(4, 1024),
         param("heads", &P::heads, "attention heads").in(1, 64),
         param("gat_layers", &P::gat_layers, "GAT layers").in(0, 16),
@@ -115,8 +127,10 @@ struct TrainParams {
     return c;
   }
   SacParams sac() const {
-    return SacParams{gamma, tau, lr_actor, lr_critic, lr_alpha, initial_alpha,
-                     target_entropy_ratio};
+    SacParams p{gamma, tau, lr_actor, lr_critic, lr_alpha, initial_alpha, target_entropy_ratio};
+    p.oracle_weight = oracle_weight;
+    p.oracle_temperature = oracle_temperature;
+    return p;
   }
 };
 
