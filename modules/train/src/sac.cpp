@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "learned/network.hpp"
 
@@ -71,40 +72,48 @@ std::vector<double> SacAgent::q_values(const PolicyInput& state) const {
 
 namespace {
 
+constexpr double inf = std::numeric_limits<double>::infinity();
+
 /// One chunk of a batch: graphs of similar sizes padded together.
 struct Chunk {
   GraphBatch s, n;
   torch::Tensor r, nd, a;
-  torch::Tensor teacher;  ///< [B, N] target distribution over nodes; undefined without costs
-  torch::Tensor taught;   ///< [B] 1 where the transition has a teacher row
+  torch::Tensor teacher;  ///< [B, N] the teacher's targets (teacher_rows); undefined without
+  torch::Tensor taught;   ///< [B, N] 1 at the action nodes of transitions with a teacher
   double weight = 0.0;  ///< share of the batch
 };
 
-/// The teacher's distribution softmax(-(y - min y) / T) over each transition's action nodes
-/// (0 elsewhere), from its `oracle_cost` y. Rows without usable costs get `taught` 0.
-void teacher_rows(std::span<const Transition* const> ts, Chunk& c, double temperature) {
+/// The teacher's rows from each transition's `oracle_cost` y, at its action nodes (0 elsewhere):
+/// the distribution softmax(-(y - min y) / T) (choice), or the logit targets
+/// -min((y - min y) / T, 10) (cost). `taught` marks the action nodes of rows with usable costs.
+void teacher_rows(std::span<const Transition* const> ts, Chunk& c, const SacParams& p) {
   const auto B = static_cast<std::int64_t>(ts.size());
   const std::int64_t N = c.s.action_mask.size(1);
-  std::vector<float> target(static_cast<std::size_t>(B * N), 0.0f), taught(ts.size(), 0.0f);
+  const auto cells = static_cast<std::size_t>(B * N);
+  std::vector<float> target(cells, 0.0f), taught(cells, 0.0f);
+  const bool choice = p.oracle_target == SacParams::OracleTarget::choice;
   for (std::size_t i = 0; i < ts.size(); ++i) {
     const auto& y = ts[i]->oracle_cost;
     const auto& nodes = c.s.action_nodes[i];
     if (y.size() != nodes.size()) continue;
     const float best = *std::min_element(y.begin(), y.end());
     if (!std::isfinite(best)) continue;
+    std::vector<double> v(y.size());
     double sum = 0.0;
-    std::vector<double> w(y.size());
     for (std::size_t k = 0; k < y.size(); ++k) {
-      w[k] = std::isfinite(y[k]) ? std::exp(-(y[k] - best) / temperature) : 0.0;
-      sum += w[k];
+      const double excess = std::isfinite(y[k]) ? (y[k] - best) / p.oracle_temperature : inf;
+      v[k] = choice ? std::exp(-excess) : -std::min(excess, 10.0);
+      sum += v[k];
     }
-    for (std::size_t k = 0; k < y.size(); ++k)
-      target[i * static_cast<std::size_t>(N) + static_cast<std::size_t>(nodes[k])] +=
-          static_cast<float>(w[k] / sum);
-    taught[i] = 1.0f;
+    const std::size_t row = i * static_cast<std::size_t>(N);
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      const auto at = row + static_cast<std::size_t>(nodes[k]);
+      target[at] = static_cast<float>(choice ? v[k] / sum : v[k]);
+      taught[at] = 1.0f;
+    }
   }
   c.teacher = torch::from_blob(target.data(), {B, N}, torch::kFloat32).clone();
-  c.taught = torch::from_blob(taught.data(), {B}, torch::kFloat32).clone();
+  c.taught = torch::from_blob(taught.data(), {B, N}, torch::kFloat32).clone();
 }
 
 }  // namespace
@@ -142,7 +151,7 @@ UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
     c.a = torch::from_blob(action.data(), {B, 1}, torch::kInt64).clone();
     c.weight = static_cast<double>(B) / static_cast<double>(batch.size());
     if (m.params.oracle_weight > 0.0)
-      teacher_rows(std::span(batch).subspan(lo, hi - lo), c, m.params.oracle_temperature);
+      teacher_rows(std::span(batch).subspan(lo, hi - lo), c, m.params);
     chunks.push_back(std::move(c));
   }
   const double alpha = m.log_alpha.exp().item<double>();
@@ -180,14 +189,22 @@ UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
   for (std::size_t k = 0; k < chunks.size(); ++k) {
     const Chunk& c = chunks[k];
     const auto mask = c.s.action_mask.to(torch::kFloat32);
-    const auto logp = learned::masked_log_softmax(m.actor(c.s), c.s.action_mask);
+    const auto logits = m.actor(c.s);
+    const auto logp = learned::masked_log_softmax(logits, c.s.action_mask);
     const auto p = logp.exp() * mask;
     auto loss = (p * (alpha * logp - q_min[k])).sum(-1).mean() * c.weight;
     st.actor_loss += loss.item<double>();
     if (c.teacher.defined()) {
-      // Cross-entropy to the teacher; -inf log-probabilities sit where the teacher is 0.
-      const auto ce = -(c.teacher * logp.masked_fill(~c.s.action_mask, 0.0)).sum(-1);
-      const auto aux = (ce * c.taught).mean() * c.weight;
+      // Per transition: the cross-entropy to the teacher (logp is 0 off the action nodes), or
+      // the mean squared error of the logits at the action nodes; rows without costs count 0.
+      const auto rows = c.taught.amax(-1);
+      const auto per = m.params.oracle_target == SacParams::OracleTarget::choice
+                           ? -(c.teacher * logp).sum(-1)
+                           : ((logits.masked_fill(c.taught == 0, 0.0) - c.teacher).square() *
+                              c.taught)
+                                     .sum(-1) /
+                                 c.taught.sum(-1).clamp_min(1.0);
+      const auto aux = (per * rows).mean() * c.weight;
       st.oracle_loss += aux.item<double>();
       loss = loss + m.params.oracle_weight * aux;
     }

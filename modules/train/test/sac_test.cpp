@@ -124,7 +124,8 @@ TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not t
           "[train][sac]") {
   // Every reward is 0; the teacher's cost of a frontier is +10 m, or -10 m, times its
   // goal-distance feature. The same agent (same seed) learns to pick the smallest feature
-  // from the first teacher and the largest from the second: the choice comes from the teacher.
+  // from the first teacher and the largest from the second, with either form of the loss:
+  // the choice comes from the teacher.
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   auto sample_state = [&] { return star({u(rng), u(rng), u(rng)}); };
@@ -135,8 +136,9 @@ TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not t
         b = i;
     return b;
   };
-  auto accuracy = [&](float sign) {
+  auto accuracy = [&](float sign, SacParams::OracleTarget target) {
     SacParams p;
+    p.oracle_target = target;
     p.lr_actor = p.lr_critic = 3e-3;
     p.initial_alpha = 0.02;
     p.oracle_weight = 1.0;
@@ -159,10 +161,13 @@ TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not t
     }
     return right;
   };
-  const int low = accuracy(1.0f), high = accuracy(-1.0f);
-  INFO("greedy accuracy: smallest feature " << low << "/100, largest " << high << "/100");
-  CHECK(low >= 85);
-  CHECK(high >= 85);
+  for (const auto target : {SacParams::OracleTarget::choice, SacParams::OracleTarget::cost}) {
+    const int low = accuracy(1.0f, target), high = accuracy(-1.0f, target);
+    INFO((target == SacParams::OracleTarget::cost ? "cost" : "choice")
+         << ": greedy accuracy, smallest feature " << low << "/100, largest " << high << "/100");
+    CHECK(low >= 85);
+    CHECK(high >= 85);
+  }
 }
 
 TEST_CASE("replay buffer overwrites the oldest transitions", "[train][replay]") {

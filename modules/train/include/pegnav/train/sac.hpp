@@ -26,11 +26,16 @@ struct SacParams {
   /// Target entropy of a state = ratio * log(number of its actions).
   double target_entropy_ratio = 0.3;
   double max_grad_norm = 10.0;
-  /// Weight of the privileged auxiliary actor loss (0: plain SAC). With w > 0 the actor also
-  /// minimises w * cross-entropy(softmax(-(y - min y) / oracle_temperature), pi(.|s)) on the
-  /// transitions that carry `oracle_cost` y: a teacher that knows the map (docs/learned.md).
+  /// Weight of the privileged auxiliary actor loss (0: plain SAC), on the transitions that
+  /// carry `oracle_cost` y, a teacher that knows the map (docs/learned.md). With w > 0 the
+  /// actor also minimises w times
+  ///   choice: cross-entropy(softmax(-(y - min y) / T), pi(.|s)), T = oracle_temperature;
+  ///   cost:   the mean over the actions of (logit_a - t_a)^2, t_a = -min((y_a - min y) / T, 10)
+  ///           (the logits regress the clairvoyant excess: greedy = least expected excess).
   double oracle_weight = 0.0;
   double oracle_temperature = 5.0;  ///< metres of cost per unit of logit in the teacher
+  enum class OracleTarget { choice, cost };
+  OracleTarget oracle_target = OracleTarget::choice;
 };
 
 /// One decision: state, chosen action (index into state->action_indices), reward collected

@@ -52,6 +52,7 @@ struct TrainParams {
   double gamma = 0.99, tau = 0.005, lr_actor = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
   double initial_alpha = 0.05, target_entropy_ratio = 0.3;
   double oracle_weight = 0.0, oracle_temperature = 5.0;
+  std::string oracle_target = "choice";
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
                frontier_layers = 1, hops = 7, planner_inputs = 0;
@@ -102,6 +103,10 @@ struct TrainParams {
         param("oracle_temperature", &P::oracle_temperature,
               "metres of the teacher's cost per unit of its logits")
             .in(1e-3, 1e4),
+        param("oracle_target", &P::oracle_target,
+              "choice: cross-entropy to the teacher's distribution; cost: the logits regress "
+              "the teacher's excess cost (docs/learned.md)")
+            .one_of({"choice", "cost"}),
         param("embedding", &P::embedding, "node embedding width").in(4, 1024),
         param("heads", &P::heads, "attention heads").in(1, 64),
         param("gat_layers", &P::gat_layers, "GAT layers").in(0, 16),
@@ -130,6 +135,8 @@ struct TrainParams {
     SacParams p{gamma, tau, lr_actor, lr_critic, lr_alpha, initial_alpha, target_entropy_ratio};
     p.oracle_weight = oracle_weight;
     p.oracle_temperature = oracle_temperature;
+    p.oracle_target =
+        oracle_target == "cost" ? SacParams::OracleTarget::cost : SacParams::OracleTarget::choice;
     return p;
   }
 };
