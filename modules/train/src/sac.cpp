@@ -103,7 +103,7 @@ void teacher_rows(std::span<const Transition* const> ts, Chunk& c, const SacPara
     for (std::size_t k = 0; k < y.size(); ++k) {
       const double excess = std::isfinite(y[k]) ? (y[k] - best) / p.oracle_temperature : inf;
       v[k] = choice ? std::exp(-excess) : -std::min(excess, 10.0);
-      sum += v[k];
+      if (choice) sum += v[k];
     }
     const std::size_t row = i * static_cast<std::size_t>(N);
     for (std::size_t k = 0; k < y.size(); ++k) {
