@@ -54,7 +54,7 @@ struct Transition {
 
 struct UpdateStats {
   double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0, q_mean = 0.0;
-  double oracle_loss = 0.0;  ///< the auxiliary cross-entropy (0 when unused)
+  double oracle_loss = 0.0;  ///< the teacher's term, before its weight (0 when unused)
 };
 
 /// Counters a checkpoint carries besides the networks.

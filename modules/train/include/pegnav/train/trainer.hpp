@@ -12,8 +12,9 @@
 /// logged episode reward (curves.csv) is always the unshaped R.
 /// Optional teacher (`training.oracle_weight` > 0): every decision also records each action's
 /// clairvoyant cost d_roadmap(robot, a) + true geodesic(a, goal), and the actor update adds a
-/// cross-entropy towards softmax(-cost / oracle_temperature) (SacParams). Again from the
-/// ground truth, and again only a training signal: the network's inputs do not change.
+/// term towards it (`oracle_target`: a cross-entropy to the teacher's distribution, or a
+/// regression of the logits; SacParams). Again from the ground truth, and again only a
+/// training signal: the network's inputs do not change.
 
 #include <cstdint>
 #include <filesystem>
