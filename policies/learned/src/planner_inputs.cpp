@@ -60,15 +60,14 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
   out.features.leftCols(feature::count) = in.features.leftCols(feature::count);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& c = costs[static_cast<std::size_t>(i)];
+    const Point2 p = in.positions[static_cast<std::size_t>(i)];
     out.features(i, feature::count + 0) = unit(c.to_node, p_.distance_scale);
     out.features(i, feature::count + 1) = unit(c.to_goal, p_.distance_scale);
     out.features(i, feature::count + 2) =
         std::isfinite(best) ? unit(c.total() - best, p_.excess_scale) : 1.0f;
-    out.features(i, feature::count + 3) = unit(
-        policies::unknown_metres(field, *state.belief, in.positions[static_cast<std::size_t>(i)], search),
-        p_.distance_scale);
+    out.features(i, feature::count + 3) =
+        unit(policies::unknown_metres(field, *state.belief, p, search), p_.distance_scale);
     if (level_ < 2) continue;
-    const Point2 p = in.positions[static_cast<std::size_t>(i)];
     const auto [u_near, o_near] = layout(*state.belief, p, p_.near);
     const auto [u_far, o_far] = layout(*state.belief, p, p_.far);
     constexpr Eigen::Index base = feature::count + planner_feature_count;
