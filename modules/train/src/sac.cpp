@@ -196,14 +196,14 @@ UpdateStats SacAgent::update(std::span<const Transition* const> batch_in) {
     st.actor_loss += loss.item<double>();
     if (c.teacher.defined()) {
       // Per transition: the cross-entropy to the teacher (logp is 0 off the action nodes), or
-      // the mean squared error of the logits at the action nodes. Rows without costs have a
-      // zero teacher and no taught node, so both terms are 0 there.
-      const auto per = m.params.oracle_target == SacParams::OracleTarget::choice
-                           ? -(c.teacher * logp).sum(-1)
-                           : ((logits.masked_fill(c.taught == 0, 0.0) - c.teacher).square() *
-                              c.taught)
-                                     .sum(-1) /
-                                 c.taught.sum(-1).clamp_min(1.0);
+      // the mean squared error of the logits at the taught nodes (elsewhere the logit is
+      // zeroed and the teacher is 0). Rows without costs have a zero teacher and no taught
+      // node, so both terms are 0 there.
+      const auto per =
+          m.params.oracle_target == SacParams::OracleTarget::choice
+              ? -(c.teacher * logp).sum(-1)
+              : (logits.masked_fill(c.taught == 0, 0.0) - c.teacher).square().sum(-1) /
+                    c.taught.sum(-1).clamp_min(1.0);
       const auto aux = per.mean() * c.weight;
       st.oracle_loss += aux.item<double>();
       loss = loss + m.params.oracle_weight * aux;
