@@ -57,3 +57,6 @@ if(TARGET plugin_tests)
                    pegnav_broken_no_entry
                    pegnav_broken_bad_abi pegnav_broken_bad_layout pegnav_broken_newer_minor)
 endif()
+
+# The package (headers, libraries, pegnavConfig.cmake, pegnav.pc), once every library exists.
+include(cmake/install.cmake)

@@ -7,6 +7,17 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(PEGNAV_PLUGIN_DIR ${PROJECT_BINARY_DIR}/lib/pegnav/plugins)
 set(PEGNAV_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/lib/pegnav/test_plugins)
 
+# The install layout is fixed, so that every path between its parts can be relative ($ORIGIN
+# RPATHs, the registry's plugin folder next to libpegnav_plugin.so) and a prefix can be moved:
+#   <prefix>/bin/pegnav, pegnav-train        <prefix>/include/pegnav/<module>/
+#   <prefix>/lib/libpegnav_<module>.so.*     <prefix>/lib/pegnav/{plugins,backends,models}/
+#   <prefix>/lib/cmake/pegnav/               <prefix>/lib/pkgconfig/pegnav.pc
+set(PEGNAV_INSTALL_BINDIR bin)
+set(PEGNAV_INSTALL_LIBDIR lib)
+set(PEGNAV_INSTALL_INCLUDEDIR include)
+# Executables in bin/ and libraries in lib/ both find lib/ so (plugins set their own).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+
 function(pegnav_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
   if(PEGNAV_WERROR)
@@ -14,22 +25,65 @@ function(pegnav_warnings target)
   endif()
 endfunction()
 
-# pegnav_add_module(<name> [SOURCES ...] [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
-# Creates pegnav_<name> (alias pegnav::<name>) with include/ as its public header surface.
+# pegnav_add_module(<name> [SOURCES ...] [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [INTERNAL])
+# Creates pegnav_<name> (alias pegnav::<name>) with include/ as its public header surface: a
+# shared library with a versioned SONAME, installed and exported as pegnav::<name>
+# (pegnav_export). INTERNAL: a static library for this build's executables only, not installed.
 function(pegnav_add_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(M "INTERNAL" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(t pegnav_${name})
+  set(include_dir ${CMAKE_CURRENT_SOURCE_DIR}/include)
   if(M_SOURCES)
-    add_library(${t} STATIC ${M_SOURCES})
-    target_include_directories(${t} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    if(M_INTERNAL)
+      add_library(${t} STATIC ${M_SOURCES})
+    else()
+      add_library(${t} SHARED ${M_SOURCES})
+    endif()
     target_link_libraries(${t} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+    target_compile_features(${t} PUBLIC cxx_std_20)
     pegnav_warnings(${t})
   else()
     add_library(${t} INTERFACE)
-    target_include_directories(${t} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
     target_link_libraries(${t} INTERFACE ${M_PUBLIC_DEPS})
+    target_compile_features(${t} INTERFACE cxx_std_20)
   endif()
   add_library(pegnav::${name} ALIAS ${t})
+  if(M_INTERNAL)
+    target_include_directories(${t} PUBLIC ${include_dir})
+  else()
+    pegnav_export(${t} INCLUDE_DIR ${include_dir})
+  endif()
+endfunction()
+
+# pegnav_export(<target> [INCLUDE_DIR <dir>])
+# Installs a library into lib/ and the pegnav package as pegnav::<target without "pegnav_">
+# (find_package(pegnav) then provides it). A shared library gets the project's SONAME and finds
+# its siblings through $ORIGIN. INCLUDE_DIR becomes its public include directory (that folder in
+# the build tree, <prefix>/include once installed) and its contents are installed into include/.
+# Adding a library to the package is one line after add_library: pegnav_export(pegnav_c ...).
+function(pegnav_export target)
+  cmake_parse_arguments(E "" "INCLUDE_DIR" "" ${ARGN})
+  get_target_property(type ${target} TYPE)
+  set(scope PUBLIC)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  endif()
+  if(E_INCLUDE_DIR)
+    target_include_directories(${target} ${scope}
+      $<BUILD_INTERFACE:${E_INCLUDE_DIR}> $<INSTALL_INTERFACE:${PEGNAV_INSTALL_INCLUDEDIR}>)
+    install(DIRECTORY ${E_INCLUDE_DIR}/ DESTINATION ${PEGNAV_INSTALL_INCLUDEDIR})
+  endif()
+  string(REGEX REPLACE "^pegnav_" "" export_name ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  if(type STREQUAL "SHARED_LIBRARY")
+    set_target_properties(${target} PROPERTIES
+      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} INSTALL_RPATH "$ORIGIN")
+    set_property(GLOBAL APPEND PROPERTY PEGNAV_EXPORTED_LIBRARIES ${target})
+  endif()
+  install(TARGETS ${target} EXPORT pegnavTargets
+    LIBRARY DESTINATION ${PEGNAV_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${PEGNAV_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${PEGNAV_INSTALL_BINDIR})
 endfunction()
 
 # pegnav_add_tests(<name> SOURCES ... DEPS ...): one Catch2 binary, one ctest per test case.
@@ -49,61 +103,5 @@ function(pegnav_add_tests name)
     PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
 endfunction()
 
-# pegnav_add_plugin(SOURCES ... [DEPS ...] [TEST_ONLY | BACKEND] [OUTPUT_DIR dir])
-# Builds the plugin described by ./manifest.yaml (name, kind, version, summary) as
-# pegnav_<name>.so. The registration file writes PEGNAV_PLUGIN(Type); name, version and kind
-# come from the manifest, and the kind is checked against the concept the type models.
-# BACKEND: the heavy half of a plugin whose registered .so loads it on first use
-# (core/plugin_backend.hpp); it goes to lib/pegnav/backends, which the registry never scans.
-function(pegnav_add_plugin)
-  cmake_parse_arguments(P "TEST_ONLY;BACKEND" "OUTPUT_DIR" "SOURCES;DEPS" ${ARGN})
-  set(manifest ${CMAKE_CURRENT_SOURCE_DIR}/manifest.yaml)
-  if(NOT EXISTS ${manifest})
-    message(FATAL_ERROR "${CMAKE_CURRENT_SOURCE_DIR}: plugin folder without manifest.yaml")
-  endif()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest})
-  file(STRINGS ${manifest} lines)
-  foreach(key name kind version)
-    set(m_${key} "")
-    foreach(line IN LISTS lines)
-      if(line MATCHES "^${key}:[ \t]*\"?([^\"#]*[^\"# \t])\"?")
-        set(m_${key} "${CMAKE_MATCH_1}")
-      endif()
-    endforeach()
-    if(m_${key} STREQUAL "")
-      message(FATAL_ERROR "${manifest}: missing '${key}:'")
-    endif()
-  endforeach()
-  if(NOT m_kind MATCHES "^(map_source|graph_extractor|frontier_policy|motion_controller)$")
-    message(FATAL_ERROR "${manifest}: kind '${m_kind}' is not one of map_source, graph_extractor, frontier_policy, motion_controller")
-  endif()
-  set(t pegnav_plugin_${m_name})
-  if(P_BACKEND)
-    set(t pegnav_backend_${m_name})
-  endif()
-  add_library(${t} MODULE ${P_SOURCES})
-  target_link_libraries(${t} PRIVATE pegnav::core ${P_DEPS})
-  target_compile_definitions(${t} PRIVATE
-    PEGNAV_PLUGIN_NAME="${m_name}" PEGNAV_PLUGIN_VERSION="${m_version}"
-    PEGNAV_PLUGIN_KIND=${m_kind})
-  if(P_OUTPUT_DIR)
-    set(dir ${P_OUTPUT_DIR})
-  elseif(P_BACKEND)
-    set(dir ${PROJECT_BINARY_DIR}/lib/pegnav/backends)
-    set_property(GLOBAL APPEND PROPERTY PEGNAV_PLUGINS ${t})
-    install(TARGETS ${t} LIBRARY DESTINATION lib/pegnav/backends)
-  elseif(P_TEST_ONLY)
-    set(dir ${PEGNAV_TEST_PLUGIN_DIR})
-  else()
-    set(dir ${PEGNAV_PLUGIN_DIR})
-    set_property(GLOBAL APPEND PROPERTY PEGNAV_PLUGINS ${t})
-    install(TARGETS ${t} LIBRARY DESTINATION lib/pegnav/plugins)
-  endif()
-  set_target_properties(${t} PROPERTIES
-    PREFIX "pegnav_" OUTPUT_NAME ${m_name}
-    LIBRARY_OUTPUT_DIRECTORY ${dir}
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(${t} PRIVATE -Wl,--no-undefined)
-  pegnav_warnings(${t})
-  set(PEGNAV_LAST_PLUGIN ${t} PARENT_SCOPE)
-endfunction()
+# pegnav_add_plugin: the same function that out-of-tree plugins get from find_package(pegnav).
+include(${CMAKE_CURRENT_LIST_DIR}/pegnav_plugin.cmake)

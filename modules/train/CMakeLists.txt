@@ -7,7 +7,8 @@ endif()
 pegnav_add_module(train
   SOURCES src/replay.cpp src/sac.cpp src/trainer.cpp
   PUBLIC_DEPS pegnav::nav pegnav_learned
-  PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt)
+  PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt
+  INTERNAL)
 
 add_executable(pegnav-train src/main.cpp)
 target_link_libraries(pegnav-train PRIVATE pegnav::train CLI11::CLI11)

@@ -1,1 +1,1 @@
-pegnav_add_plugin(SOURCES plugin.cpp)
+pegnav_add_plugin(SOURCES plugin.cpp NO_INSTALL)
