@@ -45,6 +45,9 @@ expect 0 "nearest_to_goal      frontier_policy" -- plugins
 expect 0 "map_source" -- plugins --kind map_source
 expect 0 "goal_weight (number, default 1" -- plugins --params
 expect 2 "" -- plugins --kind nonsense
+expect 0 "test_room            map_source" -- plugins --all
+expect 0 "test-only not listed (--all lists them)" -- plugins
+if "$pegnav" plugins 2>/dev/null | grep -q test_room; then echo "FAIL: plugins lists test_room without --all"; failures=$((failures + 1)); else passed=$((passed + 1)); fi
 expect 0 "plugin: random" -- config --config "$tmp/child.yaml"
 expect 0 "seed_offset: 2" -- config --config "$tmp/child.yaml"
 expect 0 "fidelity: kinematic" -- config --config "$tmp/base.yaml" --set fidelity=kinematic
@@ -56,6 +59,11 @@ expect 2 "range.yaml:3: navigator.motion_controller.step: value 50 out of range"
 expect 2 "type.yaml:3: navigator.motion_controller.step: expected number, got 'fast'" -- config --config "$tmp/type.yaml"
 expect 2 "unknown frontier_policy plugin 'oracle_typo'; available: " -- config --config "$tmp/unknown_plugin.yaml"
 expect 2 "nearest_to_goal, optimistic, oracle, random, utility" -- config --config "$tmp/unknown_plugin.yaml"
+expect 2 "; searched: $(cd "$(dirname "$pegnav")/.." && pwd)/lib/pegnav/plugins" -- config --config "$tmp/unknown_plugin.yaml"
+plugin_dir="$(dirname "$pegnav")/../lib/pegnav/plugins"
+expect 0 "plugin: $plugin_dir/pegnav_random.so" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin="$plugin_dir/pegnav_random.so"
+expect 2 "pegnav_test_room.so is a map_source plugin ('test_room'), not a frontier_policy" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin="$plugin_dir/pegnav_test_room.so"
+expect 2 "nothing.so: cannot be loaded" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin=nothing.so
 expect 2 "cannot read the configuration file" -- config --config "$tmp/absent.yaml"
 expect 2 "command line (--set): navigator.frontier_policy.goal_weight: expected number" -- config --config "$tmp/base.yaml" --set frontier_policy.goal_weight=x
 expect 2 "navigator.fidelity: 'fast' is not one of" -- config --config "$tmp/base.yaml" --set fidelity=fast

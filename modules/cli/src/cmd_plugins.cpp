@@ -1,4 +1,5 @@
-// `pegnav plugins`: every plugin the registry found, with kind, version, ABI and capabilities.
+// `pegnav plugins`: every plugin the registry found, with kind, version, ABI and capabilities
+// (test-only plugins with --all), and the folders it searched.
 #include <algorithm>
 #include <cstdio>
 
@@ -11,12 +12,14 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action) {
   auto* cmd = app.add_subcommand("plugins", "list the plugins found, by kind");
   auto kind = std::make_shared<std::string>();
   auto params = std::make_shared<bool>(false);
+  auto all = std::make_shared<bool>(false);
   cmd->add_option("--kind", *kind, "only this kind")
       ->check(CLI::IsMember({"map_source", "graph_extractor", "frontier_policy",
                              "motion_controller"}));
   cmd->add_flag("--params", *params, "also list each plugin's parameters");
-  cmd->callback([&common, &action, kind, params] {
-    action = [&common, kind, params] {
+  cmd->add_flag("--all", *all, "also list the test suite's plugins (capability test_only)");
+  cmd->callback([&common, &action, kind, params, all] {
+    action = [&common, kind, params, all] {
       const Registry reg = load_registry(common);
       auto list = reg.plugins();
       std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
@@ -24,8 +27,13 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action) {
       });
       fmt::print("{:<20} {:<18} {:<9} {:<5} {}\n", "NAME", "KIND", "VERSION", "ABI",
                  "CAPABILITIES");
+      std::size_t hidden = 0;
       for (const auto& p : list) {
         if (!kind->empty() && to_string(p.kind) != *kind) continue;
+        if (!*all && (p.capabilities & capability::test_only)) {
+          ++hidden;
+          continue;
+        }
         fmt::print("{:<20} {:<18} {:<9} {:<5} {}\n", p.name, to_string(p.kind), p.version,
                    fmt::format("{}.{}", p.abi_major, p.abi_minor),
                    capability::names(p.capabilities));
@@ -43,8 +51,11 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action) {
       }
       std::fflush(stdout);
       for (const auto& pr : reg.problems()) fmt::print(stderr, "pegnav: warning: {}\n", pr.reason);
-      fmt::print(stderr, "host ABI {}.{}; {} plugin(s), {} refused\n", PEGNAV_ABI_MAJOR,
+      fmt::print(stderr, "host ABI {}.{}; {} plugin(s), {} refused", PEGNAV_ABI_MAJOR,
                  PEGNAV_ABI_MINOR, reg.plugins().size(), reg.problems().size());
+      if (hidden > 0) fmt::print(stderr, ", {} test-only not listed (--all lists them)", hidden);
+      fmt::print(stderr, "\n");
+      for (const auto& dir : reg.searched()) fmt::print(stderr, "searched: {}\n", dir.string());
       return 0;
     };
   });

@@ -168,6 +168,16 @@ Result<void> apply_override(Node& root, const std::string& text) {
   return ok();
 }
 
+/// A `plugin:` value that names a shared object (a '/' or a `.so` ending, as the registry reads
+/// it) is relative to the file that wrote it, like `extends:`; from `--set` it stays relative to
+/// the current directory.
+std::string plugin_value(const Node& v) {
+  const std::string_view text = v.text;
+  const bool names_file = text.find('/') != std::string_view::npos || text.ends_with(".so");
+  if (!names_file || v.file.empty() || std::filesystem::path(v.text).is_absolute()) return v.text;
+  return (std::filesystem::path(v.file).parent_path() / v.text).lexically_normal().string();
+}
+
 Result<ParamBlock> to_block(const Node& n, const std::string& path, bool plugin_block) {
   ParamBlock b;
   b.path = path;
@@ -181,7 +191,7 @@ Result<ParamBlock> to_block(const Node& n, const std::string& path, bool plugin_
     if (v.kind != Node::Kind::scalar)
       return bad(v.file, v.line, path + "." + k + ": expected a scalar value");
     if (plugin_block && k == "plugin") {
-      b.plugin = v.text;
+      b.plugin = plugin_value(v);
       continue;
     }
     b.values[k] = ParamValue{v.text, v.file, v.line};

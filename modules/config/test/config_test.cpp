@@ -144,3 +144,25 @@ TEST_CASE("the roadmap block holds scalars and round-trips", "[config]") {
   REQUIRE_FALSE(nested);
   CHECK_THAT(nested.error().message, Catch::Contains("navigator.roadmap.a: expected a scalar"));
 }
+
+TEST_CASE("a plugin named by a .so path is relative to the file that names it", "[config]") {
+  TempDir dir;
+  fs::create_directories(dir.path / "sub");
+  dir.write("base.yaml", example);
+  const auto child = dir.write(
+      "sub/child.yaml",
+      "extends: ../base.yaml\nnavigator:\n"
+      "  frontier_policy: {plugin: ../plugins/pegnav_mine.so}\n"
+      "  graph_extractor: {plugin: /opt/x/pegnav_abs.so}\n"
+      "  motion_controller: {plugin: pegnav_here.so}\n");
+  auto cfg = load_navigator_config(child, {"map_source.plugin=./cli/pegnav_cli.so"});
+  REQUIRE(cfg);
+  CHECK(cfg->frontier_policy.plugin == (dir.path / "plugins/pegnav_mine.so").string());
+  CHECK(cfg->graph_extractor.plugin == "/opt/x/pegnav_abs.so");
+  CHECK(cfg->motion_controller.plugin == (dir.path / "sub/pegnav_here.so").string());
+  // --set values stay relative to the current directory; plain names are names.
+  CHECK(cfg->map_source.plugin == "./cli/pegnav_cli.so");
+  auto named = load_navigator_config(dir.path / "base.yaml");
+  REQUIRE(named);
+  CHECK(named->frontier_policy.plugin == "utility");
+}

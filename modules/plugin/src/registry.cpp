@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
+#include <mutex>
 #include <system_error>
 
 #include "pegnav/core/layout.hpp"
@@ -32,15 +34,22 @@ class Library {
   void* handle_;
 };
 
+/// A checked plugin entry and the library that holds it.
+struct LoadedPlugin {
+  PluginInfo info;
+  const pegnav_plugin_entry_t* entry = nullptr;
+  std::shared_ptr<Library> library;
+};
+
 struct Registry::Impl {
-  struct Loaded {
-    PluginInfo info;
-    const pegnav_plugin_entry_t* entry = nullptr;
-    std::shared_ptr<Library> library;
-  };
-  std::vector<Loaded> loaded;
+  std::vector<LoadedPlugin> loaded;
   std::vector<PluginInfo> infos;
   std::vector<LoadProblem> problems;
+  std::vector<fs::path> searched;
+  /// Plugins a config block named by file. `create` is const and may run on several threads
+  /// (eval jobs), hence the lock; a deque keeps `find`'s pointers valid as it grows.
+  std::mutex by_file_mutex;
+  std::deque<LoadedPlugin> by_file;
 };
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {}
@@ -48,11 +57,31 @@ Registry::~Registry() = default;
 Registry::Registry(Registry&&) noexcept = default;
 Registry& Registry::operator=(Registry&&) noexcept = default;
 
+namespace {
+/// Any object of libpegnav_plugin: dladdr on it names the library's own file.
+const char library_anchor = 0;
+
+/// Dropped when a directory has been scanned already, so that a folder named twice (the
+/// built-in one again in PEGNAV_PLUGIN_PATH) does not refuse every plugin as a duplicate.
+fs::path folder_key(const fs::path& dir) {
+  std::error_code ec;
+  auto key = fs::weakly_canonical(dir, ec);
+  return ec ? dir.lexically_normal() : key;
+}
+}  // namespace
+
+fs::path Registry::installed_plugin_dir() {
+  Dl_info info{};
+  if (dladdr(&library_anchor, &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const fs::path lib = fs::absolute(info.dli_fname, ec);
+  if (ec) return {};
+  return (lib.parent_path() / "pegnav" / "plugins").lexically_normal();
+}
+
 std::vector<fs::path> Registry::default_search_path() {
   std::vector<fs::path> dirs;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "lib" / "pegnav" / "plugins");
+  if (auto dir = installed_plugin_dir(); !dir.empty()) dirs.push_back(std::move(dir));
   if (const char* env = std::getenv("PEGNAV_PLUGIN_PATH")) {
     std::string_view rest(env);
     while (!rest.empty()) {
@@ -66,8 +95,17 @@ std::vector<fs::path> Registry::default_search_path() {
   return dirs;
 }
 
+bool Registry::names_file(std::string_view plugin) noexcept {
+  return plugin.find('/') != std::string_view::npos || plugin.ends_with(".so");
+}
+
 void Registry::scan(const std::vector<fs::path>& directories) {
   for (const auto& dir : directories) {
+    const auto key = folder_key(dir);
+    if (std::any_of(impl_->searched.begin(), impl_->searched.end(),
+                    [&](const fs::path& d) { return folder_key(d) == key; }))
+      continue;
+    impl_->searched.push_back(dir);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
@@ -82,7 +120,11 @@ void Registry::scan(const std::vector<fs::path>& directories) {
 
 static bool valid_string(const char* s) { return s != nullptr && s[0] != '\0'; }
 
-Result<PluginInfo> Registry::load(const fs::path& file) {
+namespace {
+
+/// Opens `file` and checks its entry; the ABI comes first, nothing else of the entry is read
+/// before it matches.
+Result<LoadedPlugin> open_plugin(const fs::path& file) {
   auto refuse = [&](const std::string& why) {
     return make_error(Errc::plugin, "plugin " + file.string() + ": " + why);
   };
@@ -98,7 +140,6 @@ Result<PluginInfo> Registry::load(const fs::path& file) {
   if (!entry)
     return refuse("no '" PEGNAV_PLUGIN_ENTRY_SYMBOL
                   "' symbol: not a pegnav plugin (register it with PEGNAV_PLUGIN)");
-  // The ABI comes first; nothing else of the entry is read before it matches.
   if (entry->abi_major != PEGNAV_ABI_MAJOR)
     return refuse("ABI mismatch: plugin ABI " + std::to_string(entry->abi_major) + "." +
                   std::to_string(entry->abi_minor) + ", host ABI " +
@@ -122,9 +163,6 @@ Result<PluginInfo> Registry::load(const fs::path& file) {
     return refuse("entry has an empty name or version");
   if (!entry->create || !entry->destroy || !entry->describe_params)
     return refuse("entry lacks its create/destroy/describe_params functions");
-  if (const auto* other = find(kind, entry->name))
-    return refuse(std::string(to_string(kind)) + " '" + entry->name +
-                  "' is already provided by " + other->file.string());
 
   PluginInfo info;
   info.name = entry->name;
@@ -134,17 +172,45 @@ Result<PluginInfo> Registry::load(const fs::path& file) {
   info.abi_minor = entry->abi_minor;
   info.capabilities = entry->capabilities;
   info.file = file;
-  const char* doc = entry->describe_params();
-  info.params_doc = doc ? doc : "";
-  impl_->loaded.push_back({info, entry, std::move(lib)});
-  impl_->infos.push_back(info);
-  return info;
+  return LoadedPlugin{std::move(info), entry, std::move(lib)};
+}
+
+std::string joined(const std::vector<std::string>& items, std::string_view none) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  return out.empty() ? std::string(none) : out;
+}
+
+}  // namespace
+
+Result<PluginInfo> Registry::load(const fs::path& file) {
+  auto opened = open_plugin(file);
+  if (!opened) return std::move(opened).error();
+  if (const auto* other = find(opened->info.kind, opened->info.name))
+    return make_error(Errc::plugin, "plugin " + file.string() + ": " +
+                                        std::string(to_string(opened->info.kind)) + " '" +
+                                        opened->info.name + "' is already provided by " +
+                                        other->file.string());
+  const char* doc = opened->entry->describe_params();
+  opened->info.params_doc = doc ? doc : "";
+  impl_->infos.push_back(opened->info);
+  impl_->loaded.push_back(std::move(*opened));
+  return impl_->infos.back();
 }
 
 const std::vector<PluginInfo>& Registry::plugins() const noexcept { return impl_->infos; }
 const std::vector<LoadProblem>& Registry::problems() const noexcept { return impl_->problems; }
+const std::vector<fs::path>& Registry::searched() const noexcept { return impl_->searched; }
 
 const PluginInfo* Registry::find(PluginKind kind, std::string_view name) const noexcept {
+  if (names_file(name)) {
+    std::error_code ec;
+    const auto file = fs::absolute(fs::path(name), ec).lexically_normal();
+    const std::lock_guard lock(impl_->by_file_mutex);
+    for (const auto& l : impl_->by_file)
+      if (l.info.kind == kind && l.info.file == file) return &l.info;
+    return nullptr;
+  }
   for (const auto& p : impl_->infos)
     if (p.kind == kind && p.name == name) return &p;
   return nullptr;
@@ -158,17 +224,50 @@ std::vector<std::string> Registry::names(PluginKind kind) const {
   return out;
 }
 
+Result<const LoadedPlugin*> Registry::load_named_file(PluginKind kind, const ParamBlock& block) const {
+  const std::string loc = where(block.file, block.line) + block.path;
+  std::error_code ec;
+  const auto file = fs::absolute(fs::path(block.plugin), ec).lexically_normal();
+  if (ec) return make_error(Errc::invalid_input, loc + ": plugin '" + block.plugin + "': " + ec.message());
+  const std::lock_guard lock(impl_->by_file_mutex);
+  const LoadedPlugin* hit = nullptr;
+  for (const auto& l : impl_->by_file)
+    if (l.info.file == file) hit = &l;
+  if (!hit) {
+    auto opened = open_plugin(file);
+    if (!opened) return make_error(Errc::invalid_input, loc + ": " + opened.error().message);
+    const char* doc = opened->entry->describe_params();
+    opened->info.params_doc = doc ? doc : "";
+    hit = &impl_->by_file.emplace_back(std::move(*opened));
+  }
+  if (hit->info.kind != kind)
+    return make_error(Errc::invalid_input,
+                      loc + ": " + file.string() + " is a " +
+                          std::string(to_string(hit->info.kind)) + " plugin ('" +
+                          hit->info.name + "'), not a " + std::string(to_string(kind)));
+  return hit;
+}
+
 Result<Registry::Raw> Registry::create_raw(PluginKind kind, const ParamBlock& block) const {
   const std::string loc = where(block.file, block.line) + block.path;
-  const Impl::Loaded* hit = nullptr;
-  for (const auto& l : impl_->loaded)
-    if (l.info.kind == kind && l.info.name == block.plugin) hit = &l;
+  const LoadedPlugin* hit = nullptr;
+  if (names_file(block.plugin)) {
+    auto named = load_named_file(kind, block);
+    if (!named) return std::move(named).error();
+    hit = *named;
+  } else {
+    for (const auto& l : impl_->loaded)
+      if (l.info.kind == kind && l.info.name == block.plugin) hit = &l;
+  }
   if (!hit) {
-    std::string avail;
-    for (const auto& n : names(kind)) avail += (avail.empty() ? "" : ", ") + n;
+    std::vector<std::string> folders;
+    for (const auto& d : impl_->searched) folders.push_back(d.string());
     return make_error(Errc::invalid_input,
                       loc + ": unknown " + std::string(to_string(kind)) + " plugin '" +
-                          block.plugin + "'; available: " + (avail.empty() ? "(none)" : avail));
+                          block.plugin + "'; available: " + joined(names(kind), "(none)") +
+                          "; searched: " + joined(folders, "(no folder)") +
+                          " (PEGNAV_PLUGIN_PATH adds folders; 'plugin: /path/to/file.so' "
+                          "loads one file)");
   }
   std::array<char, 2048> err{};
   int code = static_cast<int>(Errc::plugin);

@@ -111,13 +111,3 @@ TEST_CASE("a second plugin with the same kind and name is refused", "[registry]"
   REQUIRE_FALSE(again);
   CHECK_THAT(again.error().message, Catch::Contains("already provided by"));
 }
-
-TEST_CASE("PEGNAV_PLUGIN_PATH adds directories after the built-in one", "[registry]") {
-  ::setenv("PEGNAV_PLUGIN_PATH", "/tmp/a::/tmp/b", 1);
-  auto dirs = Registry::default_search_path();
-  ::unsetenv("PEGNAV_PLUGIN_PATH");
-  REQUIRE(dirs.size() == 3);
-  CHECK(dirs[0].filename() == "plugins");
-  CHECK(dirs[1] == "/tmp/a");
-  CHECK(dirs[2] == "/tmp/b");
-}

@@ -15,7 +15,8 @@
 
 namespace pegnav {
 
-class Library;  // a dlopen'ed shared object (private)
+class Library;        // a dlopen'ed shared object (private)
+struct LoadedPlugin;  // a checked entry and its library (private)
 
 struct PluginInfo {
   std::string name;
@@ -64,12 +65,22 @@ class Registry {
   Registry(Registry&&) noexcept;
   Registry& operator=(Registry&&) noexcept;
 
-  /// The directories the CLI searches: `<exe dir>/../lib/pegnav/plugins` (the build and
-  /// install layout) followed by every directory of `PEGNAV_PLUGIN_PATH` (colon-separated).
+  /// The plugins installed with this library: `pegnav/plugins` next to the file that holds
+  /// libpegnav_plugin (found with dladdr), i.e. `<prefix>/lib/pegnav/plugins` in the build and
+  /// install trees alike, wherever the prefix was moved. Empty if it cannot be located.
+  static std::filesystem::path installed_plugin_dir();
+
+  /// `installed_plugin_dir()` followed by every directory of `PEGNAV_PLUGIN_PATH`
+  /// (colon-separated, empty parts skipped).
   static std::vector<std::filesystem::path> default_search_path();
 
+  /// Whether a config block's `plugin:` value names a shared object rather than a plugin: it
+  /// contains a '/' or ends in `.so`.
+  static bool names_file(std::string_view plugin) noexcept;
+
   /// Loads every `*.so` in each directory (non-recursive, sorted by name). Refused files are
-  /// recorded in `problems()`; a missing directory is skipped silently.
+  /// recorded in `problems()`; a missing directory is skipped silently, and a directory that
+  /// was scanned already is skipped. Every directory is remembered in `searched()`.
   void scan(const std::vector<std::filesystem::path>& directories);
 
   /// Loads one shared object; the error names the file and the reason.
@@ -77,11 +88,16 @@ class Registry {
 
   const std::vector<PluginInfo>& plugins() const noexcept;
   const std::vector<LoadProblem>& problems() const noexcept;
+  /// The directories `scan` was given, in order, without repeats (named in "unknown plugin").
+  const std::vector<std::filesystem::path>& searched() const noexcept;
+  /// A scanned plugin by name, or one that `create` loaded from a file by that path.
   const PluginInfo* find(PluginKind kind, std::string_view name) const noexcept;
   std::vector<std::string> names(PluginKind kind) const;
 
   /// Creates an instance of `block.plugin` of interface `I`'s kind with `block`'s params.
-  /// Unknown names list the available plugins of that kind.
+  /// Unknown names list the available plugins of that kind and the directories searched. A
+  /// value that `names_file` is loaded from that file (relative: to the current directory;
+  /// once per file, thread-safe; not listed in `plugins()`), and its kind must be `I`'s.
   template <class I>
   Result<PluginHandle<I>> create(const ParamBlock& block) const {
     auto raw = create_raw(I::kind, block);
@@ -97,6 +113,7 @@ class Registry {
     std::shared_ptr<void> keepalive;
   };
   Result<Raw> create_raw(PluginKind kind, const ParamBlock& block) const;
+  Result<const LoadedPlugin*> load_named_file(PluginKind kind, const ParamBlock& block) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
