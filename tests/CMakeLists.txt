@@ -5,3 +5,13 @@ add_test(NAME cli:exit_codes_and_messages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:pegnav>
                  ${PROJECT_SOURCE_DIR}/examples/configs)
 set_tests_properties(cli:exit_codes_and_messages PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+
+# The installed package: install into a temporary prefix, run the installed CLI there and after
+# moving the prefix, and build a project outside the tree against it (find_package, pkg-config,
+# an out-of-tree plugin). Needs the whole build; the consumer project builds with -j2.
+add_test(NAME install:package_and_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 ${PEGNAV_WITH_TORCH})
+set_tests_properties(install:package_and_consumer PROPERTIES
+  ENVIRONMENT "PEGNAV_PLUGIN_PATH=" TIMEOUT 1500 PROCESSORS 2)
