@@ -142,6 +142,7 @@ struct EvalCli {
   std::uint64_t seed = 0;
   int episodes = 0, jobs = 0, limit = 0, offset = 0;
   bool trajectories = false;
+  bool resume = false;  ///< --resume: continue the run in --out
 };
 
 int eval_command(const Common& common, const EvalCli& c, const std::string& cmdline) {
@@ -164,19 +165,15 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
                                                         " share the label '" +
                                                         o.configs[i].stem().string() + "'"));
   const Registry reg = load_registry(common);
-  auto results = run_eval(o, reg);
-  if (!results) return fail(results.error());
   const fs::path out = c.out;
-  if (auto w = write_episodes_csv(*results, out / "episodes.csv"); !w) return fail(w.error());
+  // The command recorded in summary.* is the run's, with or without --resume.
+  std::string command = cmdline + " ";
+  for (std::size_t at; (at = command.find(" --resume ")) != std::string::npos;)
+    command.erase(at, 9);
+  command.pop_back();
+  auto results = run_eval_in(o, reg, out, {command, c.resume, c.trajectories});
+  if (!results) return fail(results.error());
   const auto summary = summarise(*results);
-  if (auto w = write_summaries(summary, out, cmdline, paired_spl(*results)); !w)
-    return fail(w.error());
-  if (c.trajectories)
-    for (const auto& r : *results)
-      if (auto w = write_trajectory_csv(
-              r, out / "trajectories" / r.policy / (std::to_string(r.episode) + ".csv"));
-          !w)
-        return fail(w.error());
   fmt::print("{:<20} {:>8} {:>6} {:>7} {:>9} {:>12}\n", "policy", "episodes", "SR", "SPL",
              "Avg Map", "decision ms");
   for (const auto& s : summary)
@@ -261,6 +258,9 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
                   "also write trajectories/<policy>/<episode>.csv");
     cmd->add_option("--set", o->set, "override a config key for every config");
     cmd->add_option("--out", o->out, "output directory")->required();
+    cmd->add_flag("--resume", o->resume,
+                  "continue the run in --out (killed or not): finished episodes are kept; the "
+                  "arguments must be the same");
     cmd->callback([&common, &action, o] {
       action = [&common, o] { return eval_command(common, *o, common.command_line); };
     });

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/core.h>
+
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/roadmap/roadmap_builder.hpp"
 #include "pegnav/sim/crowd.hpp"
@@ -34,6 +36,12 @@ std::vector<Point2> to_points(const Roadmap& g, const std::vector<RoadmapVertex>
   out.reserve(path.size());
   for (auto v : path) out.push_back(g[v].position);
   return out;
+}
+
+bool finite(const ControlOutput& o) {
+  const Pose2 n = o.next_pose.value_or(Pose2{});
+  return std::isfinite(o.command.v) && std::isfinite(o.command.omega) && std::isfinite(n.x) &&
+         std::isfinite(n.y) && std::isfinite(n.theta);
 }
 
 /// Seeds that differ per purpose but follow from the episode seed alone.
@@ -356,9 +364,19 @@ EpisodeResult Episode::run(EpisodeRecording* rec) {
       if (step >= limit)
         return finish(EpisodeStatus::timeout,
                       "step limit " + std::to_string(limit) + " reached before the goal");
+      if (params_.episode_time_limit > 0.0 && ms_since(wall0) > 1e3 * params_.episode_time_limit)
+        return finish(EpisodeStatus::timeout, fmt::format("episode over episode_time_limit {:g} s",
+                                                          params_.episode_time_limit));
 
       if (need_decision) {
-        if (!decide()) {
+        const auto decision0 = Clock::now();
+        const bool decided = decide();
+        if (params_.decision_time_limit > 0.0 &&
+            ms_since(decision0) > 1e3 * params_.decision_time_limit)
+          return finish(
+              EpisodeStatus::timeout,
+              fmt::format("decision over decision_time_limit {:g} s", params_.decision_time_limit));
+        if (!decided) {
           if (++failed >= params_.max_failed_decisions)
             return finish(EpisodeStatus::stuck,
                           "no reachable waypoint after " + std::to_string(failed) +
@@ -396,6 +414,7 @@ EpisodeResult Episode::run(EpisodeRecording* rec) {
       in.dt = dt;
       auto out = p_.motion_controller->compute(in);
       if (!out) throw std::runtime_error("motion controller: " + out.error().message);
+      if (!finite(*out)) throw std::runtime_error("motion controller: non-finite output");
 
       switch (out->status) {
         case ControlStatus::following:

@@ -1,21 +1,10 @@
-#include <fstream>
-
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "files.hpp"
 #include "pegnav/nav/episode.hpp"
 
 namespace pegnav {
-
-namespace {
-Result<std::ofstream> open_for_writing(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-  std::ofstream out(file);
-  if (!out) return make_error(Errc::io, file.string() + ": cannot be written");
-  return out;
-}
-}  // namespace
 
 Result<void> write_episode_json(const EpisodeResult& r, const std::filesystem::path& file) {
   nlohmann::ordered_json j;
@@ -48,21 +37,14 @@ Result<void> write_episode_json(const EpisodeResult& r, const std::filesystem::p
                          {"time_s", l.time_s},
                          {"steps", l.steps},
                          {"explored_area_m2", l.explored_area_m2}});
-  auto out = open_for_writing(file);
-  if (!out) return std::move(out).error();
-  *out << j.dump(2) << "\n";
-  if (!*out) return make_error(Errc::io, file.string() + ": write failed");
-  return ok();
+  return files::write_atomically(file, j.dump(2) + "\n");
 }
 
 Result<void> write_trajectory_csv(const EpisodeResult& r, const std::filesystem::path& file) {
-  auto out = open_for_writing(file);
-  if (!out) return std::move(out).error();
-  *out << "t,x,y,theta\n";
+  std::string text = "t,x,y,theta\n";
   for (const auto& s : r.trajectory)
-    *out << fmt::format("{:.3f},{:.4f},{:.4f},{:.5f}\n", s.t, s.pose.x, s.pose.y, s.pose.theta);
-  if (!*out) return make_error(Errc::io, file.string() + ": write failed");
-  return ok();
+    text += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f}\n", s.t, s.pose.x, s.pose.y, s.pose.theta);
+  return files::write_atomically(file, text);
 }
 
 }  // namespace pegnav

@@ -5,14 +5,16 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
+
+#include "files.hpp"
 
 namespace pegnav {
 
@@ -58,9 +60,6 @@ Result<std::vector<EvalTask>> eval_tasks(const EvalOptions& o) {
   return tasks;
 }
 
-namespace {
-
-/// The config with its map source replaced by the one the evaluation imposes.
 Result<NavigatorConfig> eval_config(const fs::path& file, const EvalOptions& o) {
   auto cfg = load_navigator_config(file, o.overrides);
   if (!cfg) return cfg;
@@ -75,6 +74,8 @@ Result<NavigatorConfig> eval_config(const fs::path& file, const EvalOptions& o) 
   }
   return cfg;
 }
+
+namespace {
 
 class Progress {
  public:
@@ -117,14 +118,23 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
   }
   const std::size_t n_tasks = tasks->size(), n = n_tasks * configs.size();
   std::vector<EpisodeResult> results(n);
+  std::vector<char> finished(n, 0);
+  for (const auto& r : o.done)
+    for (std::size_t c = 0; c < configs.size(); ++c)
+      if (r.policy == configs[c].name && r.episode < n_tasks) {
+        results[c * n_tasks + r.episode] = r;
+        finished[c * n_tasks + r.episode] = 1;
+      }
   std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
+  std::mutex error_mutex, result_mutex;
   std::optional<Error> first_error;
-  Progress progress(n, o.progress);
+  Progress progress(n - static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1)),
+                    o.progress);
 
   auto worker = [&] {
     std::vector<std::optional<Pipeline>> pipelines(configs.size());
     for (std::size_t item; (item = next.fetch_add(1)) < n;) {
+      if (finished[item]) continue;
       const std::size_t c = item / n_tasks, t = item % n_tasks;
       const EvalTask& task = (*tasks)[t];
       if (!pipelines[c]) {
@@ -140,18 +150,35 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
       EpisodeRequest req;
       req.seed = task.seed;
       req.map_path = task.map_path;
+      // A map that does not load, like a plugin that fails, is a failed episode.
       auto scenario = p.map_source->load(req);
       EpisodeResult r;
       if (!scenario) {
-        std::lock_guard lock(error_mutex);
-        if (!first_error) first_error = scenario.error();
-        return;
+        r.status = EpisodeStatus::error;
+        r.reason = "map source: " + scenario.error().message;
+      } else {
+        try {
+          r = run_episode(p, *scenario, task.seed);
+        } catch (const std::exception& e) {
+          r = EpisodeResult{};
+          r.status = EpisodeStatus::error;
+          r.reason = std::string("episode: ") + e.what();
+        }
       }
-      r = run_episode(p, *scenario, task.seed);
       r.map = task.map;
       r.episode = task.episode;
+      r.seed = task.seed;
       r.policy = configs[c].name;
       progress.tick(r.success);
+      if (o.on_result) {
+        std::lock_guard lock(result_mutex);
+        if (auto w = o.on_result(r); !w) {
+          std::lock_guard error_lock(error_mutex);
+          if (!first_error) first_error = w.error();
+          next = n;  // the others stop after their episode
+          return;
+        }
+      }
       results[item] = std::move(r);
     }
   };
@@ -165,36 +192,26 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
 }
 
 Result<void> write_episodes_csv(const std::vector<EpisodeResult>& results, const fs::path& file) {
-  std::error_code ec;
-  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  std::ofstream out(file);
-  if (!out) return make_error(Errc::io, file.string() + ": cannot be written");
-  out << episodes_csv_header << "\n";
-  for (const auto& r : results) {
-    const Point2 goal = r.goals.empty() ? Point2{} : r.goals.back();
-    std::string map = r.map;
-    if (map.find_first_of(",\"") != std::string::npos) map = "\"" + map + "\"";
-    out << fmt::format(
-        "{},{},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f},{:.3f},{:.4f},{:.2f},{:.2f},"
-        "{:.1f},{:.3f},{}\n",
-        r.episode, map, r.seed, r.policy, r.resolution_m, r.start.x, r.start.y, goal.x, goal.y,
-        r.success ? 1 : 0, r.steps, r.decisions, r.path_length_m, r.shortest_length_m, r.spl,
-        r.avg_map_nodes, r.explored_area_m2, r.wall_ms, r.decision_ms_mean, r.collisions);
-  }
-  if (!out) return make_error(Errc::io, file.string() + ": write failed");
-  return ok();
+  std::string text = fmt::format("{},{}\n", episodes_csv_header, episodes_csv_status_columns);
+  for (const auto& r : results) text += episodes_csv_row(r);
+  return files::write_atomically(file, text);
 }
 
 std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results) {
   std::vector<PolicySummary> out;
   std::map<std::string, std::size_t> index;
   std::vector<std::size_t> succeeded;
+  std::vector<std::map<std::pair<std::string, std::string>, std::size_t>> failures;
   for (const auto& r : results) {
     auto [it, fresh] = index.try_emplace(r.policy, out.size());
     if (fresh) {
-      out.push_back(PolicySummary{r.policy});
+      PolicySummary s;
+      s.policy = r.policy;
+      out.push_back(std::move(s));
       succeeded.push_back(0);
+      failures.emplace_back();
     }
+    if (!r.success) ++failures[it->second][{std::string(to_string(r.status)), r.reason}];
     auto& s = out[it->second];
     ++s.episodes;
     s.sr += r.success ? 1.0 : 0.0;
@@ -215,6 +232,10 @@ std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results) 
     s.decision_ms /= n;
     s.path_length_m /= n;
     s.avg_map = succeeded[i] ? s.avg_map / static_cast<double>(succeeded[i]) : 0.0;
+    for (const auto& [key, count] : failures[i])
+      s.failures.push_back({key.first, key.second, count});
+    std::stable_sort(s.failures.begin(), s.failures.end(),
+                     [](const auto& a, const auto& b) { return a.episodes > b.episodes; });
   }
   return out;
 }
@@ -274,7 +295,10 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
   nlohmann::ordered_json j;
   j["command"] = command;
   j["policies"] = nlohmann::ordered_json::array();
-  for (const auto& s : summary)
+  for (const auto& s : summary) {
+    auto failures = nlohmann::ordered_json::array();
+    for (const auto& f : s.failures)
+      failures.push_back({{"status", f.status}, {"reason", f.reason}, {"episodes", f.episodes}});
     j["policies"].push_back({{"policy", s.policy},
                              {"episodes", s.episodes},
                              {"sr", s.sr},
@@ -282,7 +306,9 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                              {"avg_map", s.avg_map},
                              {"decision_ms", s.decision_ms},
                              {"path_length_m", s.path_length_m},
-                             {"collisions", s.collisions}});
+                             {"collisions", s.collisions},
+                             {"failures", failures}});
+  }
   if (!paired.empty()) {
     j["paired_spl"] = nlohmann::ordered_json::array();
     for (const auto& p : paired)
@@ -294,13 +320,8 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                                  {"better", p.better},
                                  {"worse", p.worse}});
   }
-  {
-    std::ofstream out(dir / "summary.json");
-    if (!out) return make_error(Errc::io, (dir / "summary.json").string() + ": cannot be written");
-    out << j.dump(2) << "\n";
-  }
-  std::ofstream md(dir / "summary.md");
-  if (!md) return make_error(Errc::io, (dir / "summary.md").string() + ": cannot be written");
+  if (auto w = files::write_atomically(dir / "summary.json", j.dump(2) + "\n"); !w) return w;
+  std::ostringstream md;
   md << "| Policy | Episodes | SR | SPL | Avg Map* | Decision (ms) | Path (m) | Collisions |\n"
         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summary)
@@ -308,6 +329,20 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                       s.episodes, s.sr, s.spl, s.avg_map, s.decision_ms, s.path_length_m,
                       s.collisions);
   md << "\n\\* Avg Map: mean policy-input size, over the succeeded episodes.\n";
+  if (std::any_of(summary.begin(), summary.end(),
+                  [](const auto& s) { return !s.failures.empty(); })) {
+    md << "\nEpisodes that did not succeed, by status and reason:\n\n"
+          "| Policy | Status | Reason | Episodes |\n|---|---|---|---|\n";
+    for (const auto& s : summary)
+      for (const auto& f : s.failures) {
+        std::string reason = f.reason;
+        for (auto& ch : reason)
+          if (ch == '\n' || ch == '\r') ch = ' ';
+        std::string escaped;
+        for (char ch : reason) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        md << fmt::format("| {} | {} | {} | {} |\n", s.policy, f.status, escaped, f.episodes);
+      }
+  }
   if (!paired.empty()) {
     md << "\nPaired SPL difference of " << paired.front().first
        << " against each policy on the same episodes (95 % bootstrap interval; better / worse: "
@@ -320,7 +355,7 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                         p.episodes, p.mean_diff, p.ci_low, p.ci_high, p.better, p.worse);
   }
   md << "\nCommand: `" << command << "`\n";
-  return ok();
+  return files::write_atomically(dir / "summary.md", md.str());
 }
 
 }  // namespace pegnav

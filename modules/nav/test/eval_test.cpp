@@ -33,22 +33,22 @@ struct Dir {
   }
 };
 
-/// The CSV without the wall-clock columns (wall_ms, decision_ms_mean).
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The CSV's rows without the wall-clock columns (wall_ms, decision_ms_mean).
 std::vector<std::string> stable_rows(const fs::path& csv) {
-  std::ifstream in(csv);
+  auto parsed = parse_episodes_csv(slurp(csv));
+  if (!parsed) FAIL(parsed.error().message);
+  CHECK_FALSE(parsed->torn);
   std::vector<std::string> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    REQUIRE(cells.size() == 20);
-    cells.erase(cells.begin() + 17, cells.begin() + 19);
-    std::string joined;
-    for (const auto& c : cells) {
-      joined += c;
-      joined += ',';
-    }
-    rows.push_back(joined);
+  for (auto r : parsed->rows) {
+    r.wall_ms = r.decision_ms_mean = 0.0;
+    rows.push_back(episodes_csv_row(r));
   }
   return rows;
 }
@@ -95,7 +95,8 @@ TEST_CASE("eval gives identical tasks to every config and ignores --jobs", "[nav
       std::ifstream in(csv);
       std::string header;
       std::getline(in, header);
-      CHECK(header == episodes_csv_header);
+      CHECK(header.starts_with(episodes_csv_header));  // the pinned columns come first
+      CHECK(header == std::string(episodes_csv_header) + "," + episodes_csv_status_columns);
     }
     runs.push_back(stable_rows(csv));
     auto summary = summarise(*results);
@@ -204,4 +205,127 @@ TEST_CASE("offset skips the first maps, then limit applies", "[nav][eval]") {
   auto none = eval_tasks(o);
   REQUIRE_FALSE(none);
   CHECK_THAT(none.error().message, Catch::Contains("--offset 4 skips all 4 maps"));
+}
+
+TEST_CASE("episodes.csv quotes awkward fields and reads them back", "[nav][eval][csv]") {
+  EpisodeResult r;
+  r.episode = 7;
+  r.map = "maps/a,b \"quoted\"\nnext line.png";
+  r.seed = 12;
+  r.policy = "p,1";
+  r.goals = {{1.5, -2.25}};
+  r.start = Pose2{0.125, 3.0, 0.0};
+  r.status = EpisodeStatus::error;
+  r.reason = "frontier policy: exception: \"boom\", twice\r\nreally";
+  r.steps = 3;
+  r.spl = 0.12345;
+  const std::string row = episodes_csv_row(r);
+  const std::string text =
+      std::string(episodes_csv_header) + "," + episodes_csv_status_columns + "\n" + row + row;
+  auto parsed = parse_episodes_csv(text);
+  if (!parsed) FAIL(parsed.error().message);
+  CHECK_FALSE(parsed->torn);
+  CHECK(parsed->complete_bytes == text.size());
+  REQUIRE(parsed->rows.size() == 2);
+  const auto& b = parsed->rows[1];
+  CHECK(b.episode == 7);
+  CHECK(b.map == r.map);
+  CHECK(b.policy == r.policy);
+  CHECK(b.reason == r.reason);
+  CHECK(b.status == EpisodeStatus::error);
+  CHECK(b.goals == r.goals);
+  CHECK(b.spl == 0.1235);  // as written: four decimals
+  CHECK(episodes_csv_row(b) == row);
+}
+
+TEST_CASE("episodes.csv: a torn last line is dropped, damage elsewhere refused",
+          "[nav][eval][csv]") {
+  std::string text = std::string(episodes_csv_header) + "," + episodes_csv_status_columns + "\n";
+  const std::size_t header = text.size();
+  std::vector<std::size_t> ends;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EpisodeResult r;
+    r.episode = i;
+    r.map = "generated:easy:" + std::to_string(i);
+    r.policy = "p";
+    r.status = EpisodeStatus::unreachable;
+    r.reason = "goal (1.0, 2.0) is not\nreachable";
+    text += episodes_csv_row(r);
+    ends.push_back(text.size());
+  }
+  // Every prefix is what a kill during an append can leave.
+  for (std::size_t n = 0; n <= text.size(); ++n) {
+    auto parsed = parse_episodes_csv(std::string_view(text).substr(0, n));
+    if (!parsed) FAIL(n << ": " << parsed.error().message);
+    const auto complete = static_cast<std::size_t>(
+        std::count_if(ends.begin(), ends.end(), [&](std::size_t e) { return e <= n; }));
+    CHECK(parsed->rows.size() == complete);
+    const std::size_t boundary = complete ? ends[complete - 1] : (n >= header ? header : 0);
+    CHECK(parsed->complete_bytes == boundary);
+    CHECK(parsed->torn == (n != boundary));
+  }
+  std::string damaged = text;
+  damaged.replace(damaged.find("generated:easy:1"), 9, "\"bad\"x,yz");
+  auto bad = parse_episodes_csv(damaged);
+  REQUIRE_FALSE(bad);
+  CHECK_THAT(bad.error().message, Catch::Contains("line 4"));
+  auto wrong = parse_episodes_csv("episode,map\n0,x\n");
+  REQUIRE_FALSE(wrong);
+  CHECK_THAT(wrong.error().message, Catch::Contains("line 1: not the episodes.csv header"));
+  damaged = text;
+  damaged.replace(damaged.find(",unreachable,"), 13, ",lost,");
+  bad = parse_episodes_csv(damaged);
+  REQUIRE_FALSE(bad);
+  CHECK_THAT(bad.error().message, Catch::Contains("line 2: status 'lost'"));
+}
+
+TEST_CASE("a resumed eval equals an uninterrupted one and refuses other arguments",
+          "[nav][eval][resume]") {
+  Dir dir;
+  const auto cfg = dir.write("greedy.yaml",
+                             "navigator:\n  fidelity: waypoint\n"
+                             "  graph_extractor: {plugin: path_extended}\n"
+                             "  frontier_policy: {plugin: nearest_to_goal}\n"
+                             "  motion_controller: {plugin: waypoint}\n");
+  EvalOptions o;
+  o.configs = {cfg};
+  o.difficulty = "easy";
+  o.episodes = 3;
+  o.seed = 5;
+  o.jobs = 1;
+  o.progress = false;
+  EvalRunOptions run{"pegnav eval test", false, true};
+  auto whole = run_eval_in(o, registry(), dir.path / "whole", run);
+  if (!whole) FAIL(whole.error().message);
+  REQUIRE(whole->size() == 3);
+
+  // A run killed after one episode and in the middle of the second one's line.
+  auto part = run_eval_in(o, registry(), dir.path / "part", run);
+  if (!part) FAIL(part.error().message);
+  const auto csv = dir.path / "part" / "episodes.csv";
+  const std::string text = slurp(csv);
+  const auto first_row = text.find('\n', text.find('\n') + 1) + 1;
+  std::ofstream(csv, std::ios::trunc) << text.substr(0, first_row + 20);
+  fs::remove(dir.path / "part" / "summary.json");
+  run.resume = true;
+  auto resumed = run_eval_in(o, registry(), dir.path / "part", run);
+  if (!resumed) FAIL(resumed.error().message);
+  CHECK(stable_rows(dir.path / "part" / "episodes.csv") ==
+        stable_rows(dir.path / "whole" / "episodes.csv"));
+  CHECK(fs::exists(dir.path / "part" / "summary.json"));
+  CHECK(fs::exists(dir.path / "part" / "trajectories" / "greedy" / "2.csv"));
+
+  o.seed = 6;
+  auto other = run_eval_in(o, registry(), dir.path / "part", run);
+  REQUIRE_FALSE(other);
+  CHECK_THAT(other.error().message, Catch::Contains("--seed was 5 and is now 6"));
+  o.seed = 5;
+  dir.write("greedy.yaml",
+            "navigator:\n  fidelity: waypoint\n  max_steps: 10\n"
+            "  graph_extractor: {plugin: path_extended}\n"
+            "  frontier_policy: {plugin: nearest_to_goal}\n"
+            "  motion_controller: {plugin: waypoint}\n");
+  other = run_eval_in(o, registry(), dir.path / "part", run);
+  REQUIRE_FALSE(other);
+  CHECK_THAT(other.error().message, Catch::Contains("has changed since the run started"));
 }

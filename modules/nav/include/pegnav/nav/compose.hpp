@@ -38,6 +38,11 @@ struct NavigatorParams {
   int max_failed_decisions = 8;
   /// A waypoint the controller got stuck on is not chosen again within this radius (m).
   double blacklist_radius = 1.0;
+  /// Wall-clock limits (s; 0 = off): a decision (extractor + policy + planning) or a whole
+  /// episode that takes longer ends the episode `timeout` with the limit as its reason. They
+  /// are checked when the call returns: a call that never returns is not interrupted.
+  double decision_time_limit = 0.0;
+  double episode_time_limit = 0.0;
 
   static auto fields() {
     using P = NavigatorParams;
@@ -68,7 +73,13 @@ struct NavigatorParams {
             .in(1, 1000),
         param("blacklist_radius", &P::blacklist_radius,
               "radius around a stuck waypoint that is not chosen again (m)")
-            .in(0.0, 20.0)};
+            .in(0.0, 20.0),
+        param("decision_time_limit", &P::decision_time_limit,
+              "wall-clock limit of one decision (s, 0: none); over it the episode fails")
+            .in(0.0, 1e6),
+        param("episode_time_limit", &P::episode_time_limit,
+              "wall-clock limit of one episode (s, 0: none); over it the episode fails")
+            .in(0.0, 1e6)};
   }
   std::int64_t step_limit() const {
     if (max_steps > 0) return max_steps;

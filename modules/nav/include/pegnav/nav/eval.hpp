@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pegnav/nav/episode.hpp"
@@ -23,6 +24,11 @@ struct EvalOptions {
   std::uint64_t seed = 0;              ///< episode i uses seed + i
   int jobs = 0;                        ///< 0: number of cores
   bool progress = true;                ///< progress bar on stderr
+  /// Episodes already finished (a resumed run), matched by (policy, episode): not run again,
+  /// returned as they are.
+  std::vector<EpisodeResult> done;
+  /// Called once per episode as it finishes (one call at a time); an error stops the run.
+  std::function<Result<void>(const EpisodeResult&)> on_result;
 };
 
 /// One episode of the task list, shared by every config.
@@ -36,7 +42,13 @@ struct EvalTask {
 /// The task list of `options` (sorted map files, or generated seeds). Errors name the folder.
 Result<std::vector<EvalTask>> eval_tasks(const EvalOptions& options);
 
-/// Runs every task for every config; results are ordered by config, then episode.
+/// The config as the evaluation runs it: `--set` applied, its map source replaced by the one
+/// the evaluation imposes (`dungeon_png` for --maps, `dungeon_generator` otherwise).
+Result<NavigatorConfig> eval_config(const std::filesystem::path& file, const EvalOptions& options);
+
+/// Runs every task for every config; results are ordered by config, then episode. An episode
+/// that fails (its map does not load, a plugin throws, returns NaN or an out-of-range index, a
+/// time limit) is a result with status and reason like any other: the others still run.
 Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& options, const Registry& registry);
 
 /// The columns of episodes.csv, in order (an interface: other tools read it).
@@ -44,6 +56,29 @@ inline constexpr const char* episodes_csv_header =
     "episode,map,seed,policy,resolution_m,start_x,start_y,goal_x,goal_y,success,steps,"
     "decisions,path_length_m,shortest_length_m,spl,avg_map_nodes,explored_area_m2,wall_ms,"
     "decision_ms_mean,collisions";
+/// The columns after the pinned ones: how the episode ended (`reached`, `timeout`,
+/// `unreachable`, `stuck`, `error`) and why, in words.
+inline constexpr const char* episodes_csv_status_columns = "status,reason";
+
+/// One line of episodes.csv (the pinned columns, then status and reason) ending in '\n'; a
+/// field holding a comma, a quote or a line break is quoted ("" for a quote inside).
+std::string episodes_csv_row(const EpisodeResult& r);
+
+/// episodes.csv as read back: the rows hold what the columns hold (one goal, no legs, no
+/// trajectory; `status` and `reason` stay empty/`running` in a file without those columns).
+struct EpisodesCsv {
+  std::vector<EpisodeResult> rows;
+  /// Length of the text up to the end of the last complete line (the header's, with no row).
+  std::size_t complete_bytes = 0;
+  /// The text after `complete_bytes` is an unfinished line (an append interrupted by a
+  /// kill): it is not in `rows`.
+  bool torn = false;
+};
+
+/// Parses episodes.csv text. Only a last line without its line end counts as torn; any other
+/// malformed line, or a header other than the pinned one (with or without status,reason), is
+/// an error naming the line and the column.
+Result<EpisodesCsv> parse_episodes_csv(std::string_view text);
 
 Result<void> write_episodes_csv(const std::vector<EpisodeResult>& results,
                                 const std::filesystem::path& file);
@@ -57,6 +92,12 @@ struct PolicySummary {
   double decision_ms = 0.0;
   double path_length_m = 0.0;
   std::uint64_t collisions = 0;
+  struct Failure {
+    std::string status, reason;
+    std::size_t episodes = 0;
+  };
+  /// Episodes that did not succeed, by status and reason (most frequent first, then by text).
+  std::vector<Failure> failures;
 };
 
 std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results);
@@ -77,9 +118,28 @@ struct PairedSpl {
 std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results);
 
 /// summary.json and summary.md (one row per policy: SR, SPL, Avg Map, decision time; then the
-/// paired comparison of the first policy with each other one, when given).
+/// failures by reason; then the paired comparison of the first policy with each other one, when
+/// given). Each file is replaced atomically (written beside it, then renamed).
 Result<void> write_summaries(const std::vector<PolicySummary>& summary,
                              const std::filesystem::path& dir, const std::string& command,
                              const std::vector<PairedSpl>& paired = {});
+
+/// `pegnav eval --out DIR [--resume]`: runs `options` into `dir` so that a kill at any moment
+/// loses no finished episode. `eval.json` (the arguments, the resolved configs, the task list)
+/// is written first; each episode, as it finishes, has its trajectory written (with
+/// `trajectories`) and then its line appended to episodes.csv; at the end episodes.csv is
+/// rewritten in (config, episode) order and the summaries are written, every file atomically.
+/// `resume`: continues the run in `dir`: a torn last line is dropped, finished episodes are
+/// kept, the rest run; refused, naming the difference, when the arguments or configs are not
+/// those of `eval.json`. Summaries come from episodes.csv as written, so a resumed run's
+/// outputs equal an uninterrupted run's apart from the wall-clock columns.
+struct EvalRunOptions {
+  std::string command;  ///< recorded in summary.* (a resumed run keeps the first command)
+  bool resume = false;
+  bool trajectories = false;  ///< also write trajectories/<policy>/<episode>.csv
+};
+Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const Registry& registry,
+                                               const std::filesystem::path& dir,
+                                               const EvalRunOptions& run);
 
 }  // namespace pegnav

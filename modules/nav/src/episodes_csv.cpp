@@ -1,0 +1,188 @@
+// episodes.csv: one line per episode, RFC 4180 quoting, and a reader that tells a torn last
+// line (an append cut short by a kill) from a damaged file.
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+#include <fmt/core.h>
+
+#include "pegnav/nav/eval.hpp"
+
+namespace pegnav {
+
+namespace {
+
+std::string csv_field(std::string_view field) {
+  if (field.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(field);
+  std::string out = "\"";
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+constexpr std::size_t pinned_columns = 20, all_columns = 22;
+
+/// Splits one record starting at `pos`; returns false when the text ends before its line end
+/// (an unfinished record). On success `pos` is past the '\n'.
+bool next_record(std::string_view text, std::size_t& pos, std::vector<std::string>& fields,
+                 bool& bad_quote) {
+  fields.assign(1, {});
+  bool in_quotes = false, after_quote = false;
+  bad_quote = false;
+  for (std::size_t i = pos; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_quotes) {
+      if (c != '"') {
+        fields.back() += c;
+      } else if (i + 1 < text.size() && text[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else {
+        in_quotes = false;
+        after_quote = true;
+      }
+      continue;
+    }
+    if (c == '\n') {
+      pos = i + 1;
+      return true;
+    }
+    if (c == ',') {
+      fields.emplace_back();
+      after_quote = false;
+    } else if (c == '"' && fields.back().empty() && !after_quote) {
+      in_quotes = true;
+    } else if (after_quote || c == '"') {
+      bad_quote = true;  // text after a closing quote, or a quote inside an unquoted field
+    } else {
+      fields.back() += c;
+    }
+  }
+  return false;
+}
+
+template <class T>
+bool number(const std::string& s, T& v) {
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc{} && p == s.data() + s.size() && !s.empty();
+}
+
+Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t line) {
+  // clang-format off
+  static constexpr std::array<std::string_view, all_columns> names = {
+      "episode", "map", "seed", "policy", "resolution_m", "start_x", "start_y", "goal_x",
+      "goal_y", "success", "steps", "decisions", "path_length_m", "shortest_length_m", "spl",
+      "avg_map_nodes", "explored_area_m2", "wall_ms", "decision_ms_mean", "collisions",
+      "status", "reason"};
+  // clang-format on
+  EpisodeResult r;
+  Point2 goal;
+  int success = 0;
+  std::size_t bad = all_columns;
+  auto u = [&](std::size_t i, auto& v) {
+    if (!number(f[i], v) && bad == all_columns) bad = i;
+  };
+  auto d = [&](std::size_t i, double& v) {
+    if ((!number(f[i], v) || !std::isfinite(v)) && bad == all_columns) bad = i;
+  };
+  u(0, r.episode);
+  r.map = f[1];
+  u(2, r.seed);
+  r.policy = f[3];
+  d(4, r.resolution_m);
+  d(5, r.start.x);
+  d(6, r.start.y);
+  d(7, goal.x);
+  d(8, goal.y);
+  u(9, success);
+  u(10, r.steps);
+  u(11, r.decisions);
+  d(12, r.path_length_m);
+  d(13, r.shortest_length_m);
+  d(14, r.spl);
+  d(15, r.avg_map_nodes);
+  d(16, r.explored_area_m2);
+  d(17, r.wall_ms);
+  d(18, r.decision_ms_mean);
+  u(19, r.collisions);
+  if (bad == all_columns && success != 0 && success != 1) bad = 9;
+  if (f.size() == all_columns) {
+    bool known = false;
+    for (auto s : {EpisodeStatus::reached, EpisodeStatus::timeout, EpisodeStatus::unreachable,
+                   EpisodeStatus::stuck, EpisodeStatus::error})
+      if (f[20] == to_string(s)) {
+        r.status = s;
+        known = true;
+      }
+    if (!known && bad == all_columns) bad = 20;
+    r.reason = f[21];
+  }
+  if (bad != all_columns)
+    return make_error(Errc::invalid_input,
+                      fmt::format("line {}: {} '{}' is not valid", line, names[bad], f[bad]));
+  r.success = success == 1;
+  r.goals = {goal};
+  return r;
+}
+
+}  // namespace
+
+std::string episodes_csv_row(const EpisodeResult& r) {
+  const Point2 goal = r.goals.empty() ? Point2{} : r.goals.back();
+  return fmt::format(
+      "{},{},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f},{:.3f},{:.4f},{:.2f},{:.2f},"
+      "{:.1f},{:.3f},{},{},{}\n",
+      r.episode, csv_field(r.map), r.seed, csv_field(r.policy), r.resolution_m, r.start.x,
+      r.start.y, goal.x, goal.y, r.success ? 1 : 0, r.steps, r.decisions, r.path_length_m,
+      r.shortest_length_m, r.spl, r.avg_map_nodes, r.explored_area_m2, r.wall_ms,
+      r.decision_ms_mean, r.collisions, to_string(r.status), csv_field(r.reason));
+}
+
+Result<EpisodesCsv> parse_episodes_csv(std::string_view text) {
+  EpisodesCsv out;
+  const std::string pinned = episodes_csv_header;
+  const std::string full = pinned + "," + episodes_csv_status_columns;
+  const auto eol = text.find('\n');
+  if (eol == std::string_view::npos) {
+    // Nothing but (part of) a header, without its line end: torn.
+    if (!full.starts_with(text) && !pinned.starts_with(text))
+      return make_error(Errc::invalid_input, "line 1: not the episodes.csv header");
+    out.torn = !text.empty();
+    return out;
+  }
+  const std::string_view header = text.substr(0, eol);
+  if (header != pinned && header != full)
+    return make_error(Errc::invalid_input,
+                      "line 1: not the episodes.csv header (want '" + full + "')");
+  const std::size_t columns = header == full ? all_columns : pinned_columns;
+  std::size_t pos = eol + 1, line = 2;
+  out.complete_bytes = pos;
+  std::vector<std::string> fields;
+  for (bool bad_quote; pos < text.size(); ++line) {
+    std::size_t next = pos;
+    if (!next_record(text, next, fields, bad_quote)) {
+      out.torn = true;
+      break;
+    }
+    if (bad_quote)
+      return make_error(Errc::invalid_input, fmt::format("line {}: misplaced quote", line));
+    if (fields.size() != columns)
+      return make_error(Errc::invalid_input,
+                        fmt::format("line {}: {} columns, want {}", line, fields.size(), columns));
+    auto r = to_result(fields, line);
+    if (!r) return std::move(r).error();
+    out.rows.push_back(std::move(*r));
+    // A record may span lines (a quoted line break): count them.
+    line += static_cast<std::size_t>(
+        std::count(text.begin() + static_cast<std::ptrdiff_t>(pos),
+                   text.begin() + static_cast<std::ptrdiff_t>(next) - 1, '\n'));
+    pos = out.complete_bytes = next;
+  }
+  return out;
+}
+
+}  // namespace pegnav

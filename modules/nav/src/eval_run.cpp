@@ -1,0 +1,174 @@
+// `pegnav eval --out DIR [--resume]`: an evaluation that a kill at any moment does not lose.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "files.hpp"
+#include "pegnav/nav/eval.hpp"
+
+namespace pegnav {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int manifest_format = 1;
+
+/// What makes two runs the same run: everything but --jobs, --resume and the progress bar.
+Result<nlohmann::ordered_json> manifest(const EvalOptions& o, const EvalRunOptions& run,
+                                        const std::vector<EvalTask>& tasks) {
+  nlohmann::ordered_json j;
+  j["format"] = manifest_format;
+  j["command"] = run.command;
+  auto configs = nlohmann::ordered_json::array();
+  for (const auto& c : o.configs) {
+    auto cfg = eval_config(c, o);
+    if (!cfg) return std::move(cfg).error();
+    configs.push_back({{"file", c.string()}, {"resolved", to_yaml(*cfg)}});
+  }
+  j["config"] = configs;
+  j["set"] = o.overrides;
+  j["maps"] = o.maps_dir.string();
+  j["offset"] = o.offset;
+  j["limit"] = o.limit;
+  j["difficulty"] = o.difficulty;
+  j["episodes"] = o.episodes;
+  j["seed"] = o.seed;
+  j["trajectories"] = run.trajectories;
+  auto maps = nlohmann::ordered_json::array();
+  for (const auto& t : tasks) maps.push_back(t.map);
+  j["tasks"] = maps;
+  return j;
+}
+
+/// The first difference between the run in `dir` and this one, in the command's words.
+std::optional<std::string> difference(const nlohmann::json& was, const nlohmann::json& now) {
+  for (const char* key : {"format", "set", "maps", "offset", "limit", "difficulty", "episodes",
+                          "seed", "trajectories"})
+    if (was.value(key, nlohmann::json()) != now[key])
+      return fmt::format("--{} was {} and is now {}", key, was.value(key, nlohmann::json()).dump(),
+                         now[key].dump());
+  const auto& wc = was.value("config", nlohmann::json::array());
+  const auto& nc = now["config"];
+  if (wc.size() != nc.size())
+    return fmt::format("it had {} --config and now has {}", wc.size(), nc.size());
+  for (std::size_t i = 0; i < nc.size(); ++i) {
+    if (wc[i].value("file", "") != nc[i]["file"])
+      return fmt::format("--config {} was {}", nc[i]["file"].get<std::string>(),
+                         wc[i].value("file", ""));
+    if (wc[i].value("resolved", "") != nc[i]["resolved"])
+      return fmt::format("--config {} has changed since the run started (resolved config differs)",
+                         nc[i]["file"].get<std::string>());
+  }
+  if (was.value("tasks", nlohmann::json()) != now["tasks"])
+    return "the task list differs (the maps folder changed)";
+  return std::nullopt;
+}
+
+fs::path trajectory_file(const fs::path& dir, const EpisodeResult& r) {
+  return dir / "trajectories" / r.policy / (std::to_string(r.episode) + ".csv");
+}
+
+}  // namespace
+
+Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const Registry& registry,
+                                               const fs::path& dir, const EvalRunOptions& run) {
+  auto tasks = eval_tasks(options);
+  if (!tasks) return std::move(tasks).error();
+  auto now = manifest(options, run, *tasks);
+  if (!now) return std::move(now).error();
+  const fs::path manifest_file = dir / "eval.json", csv = dir / "episodes.csv";
+  const std::string header =
+      fmt::format("{},{}\n", episodes_csv_header, episodes_csv_status_columns);
+  EvalOptions o = options;
+  std::string command = run.command;
+  std::error_code ec;
+
+  bool fresh = true;
+  if (run.resume && fs::exists(manifest_file, ec)) {
+    auto text = files::read(manifest_file);
+    if (!text) return std::move(text).error();
+    const auto was = nlohmann::json::parse(*text, nullptr, false);
+    if (was.is_discarded() || !was.is_object())
+      return make_error(Errc::invalid_input,
+                        manifest_file.string() + ": not a pegnav eval manifest");
+    if (auto d = difference(was, *now))
+      return make_error(Errc::invalid_input,
+                        fmt::format("--resume: {} is another run: {}", dir.string(), *d));
+    command = was.value("command", command);
+    (*now)["command"] = command;
+    fresh = false;
+  } else if (run.resume && fs::exists(csv, ec)) {
+    return make_error(
+        Errc::invalid_input,
+        fmt::format("--resume: {} has no eval.json: not a run to resume", csv.string()));
+  }
+
+  if (fresh) {
+    // The manifest comes first: an episodes.csv never exists without it.
+    fs::remove(csv, ec);
+    if (auto w = files::write_atomically(manifest_file, now->dump(2) + "\n"); !w) return w.error();
+  } else if (fs::exists(csv, ec)) {
+    auto text = files::read(csv);
+    if (!text) return std::move(text).error();
+    auto parsed = parse_episodes_csv(*text);
+    if (!parsed)
+      return make_error(Errc::invalid_input, csv.string() + ":" + parsed.error().message.substr(5) +
+                                                 " (cannot resume: fix or remove the file)");
+    if (parsed->complete_bytes == 0) {
+      fs::remove(csv, ec);  // not even a complete header
+    } else if (parsed->torn) {
+      fs::resize_file(csv, parsed->complete_bytes, ec);
+      if (ec) return make_error(Errc::io, csv.string() + ": cannot drop its torn last line");
+    }
+    std::set<std::pair<std::string, std::size_t>> seen;
+    for (auto& r : parsed->rows) {
+      if (r.episode >= tasks->size() || r.map != (*tasks)[r.episode].map)
+        return make_error(
+            Errc::invalid_input,
+            fmt::format("--resume: {}: episode {} ({}) is not in this run's task list",
+                        csv.string(), r.episode, r.map));
+      if (!seen.insert({r.policy, r.episode}).second)
+        return make_error(Errc::invalid_input, fmt::format("--resume: {}: episode {} of {} twice",
+                                                           csv.string(), r.episode, r.policy));
+    }
+    o.done = std::move(parsed->rows);
+  }
+  if (!fs::exists(csv, ec))
+    if (auto w = files::append(csv, header); !w) return w.error();
+
+  // Each finished episode: its trajectory, then its line (so a line implies the trajectory).
+  o.on_result = [&](const EpisodeResult& r) -> Result<void> {
+    if (run.trajectories)
+      if (auto w = write_trajectory_csv(r, trajectory_file(dir, r)); !w) return w;
+    return files::append(csv, episodes_csv_row(r));
+  };
+  auto results = run_eval(o, registry);
+  if (!results) return results;
+
+  // The final form, from the file as written: the same for a resumed and an uninterrupted run.
+  auto text = files::read(csv);
+  if (!text) return std::move(text).error();
+  auto parsed = parse_episodes_csv(*text);
+  if (!parsed)
+    return make_error(Errc::internal, csv.string() + ":" + parsed.error().message.substr(5));
+  std::map<std::string, std::size_t> config_index;
+  for (std::size_t c = 0; c < o.configs.size(); ++c) config_index[o.configs[c].stem().string()] = c;
+  auto& rows = parsed->rows;
+  std::sort(rows.begin(), rows.end(), [&](const EpisodeResult& a, const EpisodeResult& b) {
+    return std::pair(config_index[a.policy], a.episode) <
+           std::pair(config_index[b.policy], b.episode);
+  });
+  if (rows.size() != results->size())
+    return make_error(Errc::internal, fmt::format("{}: {} episodes written for {} run",
+                                                  csv.string(), rows.size(), results->size()));
+  if (auto w = write_episodes_csv(rows, csv); !w) return w.error();
+  if (auto w = write_summaries(summarise(rows), dir, command, paired_spl(rows)); !w)
+    return w.error();
+  return std::move(rows);
+}
+
+}  // namespace pegnav

@@ -1,0 +1,1 @@
+pegnav_add_plugin(SOURCES plugin.cpp TEST_ONLY OUTPUT_DIR ${PEGNAV_FAULT_PLUGIN_DIR})
