@@ -309,23 +309,42 @@ Result<std::vector<CurveRow>> read_curves(const fs::path& file) {
   return rows;
 }
 
+/// Writes `text` beside `file` and renames it over `file`: a kill leaves the old file or the
+/// new one, never a part.
+Result<void> replace_file(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) return make_error(Errc::io, tmp.string() + ": write failed (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) return make_error(Errc::io, file.string() + ": " + ec.message());
+  return ok();
+}
+
 /// Truncates a CSV to its header plus the rows whose first column is <= `last` (a resumed run
-/// drops what was logged after its checkpoint).
-void truncate_csv(const fs::path& file, std::int64_t last, const char* header) {
+/// drops what was logged after its checkpoint, and a line torn by a kill, which always comes
+/// after it: the rows up to a checkpoint are flushed before it is written).
+Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* header) {
   std::ifstream in(file);
   std::vector<std::string> keep{header};
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
     try {
-      if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= last)
+      if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= last &&
+          split_csv(line).size() == split_csv(header).size())
         keep.push_back(line);
     } catch (const std::exception&) {
     }
   }
   in.close();
-  std::ofstream out(file, std::ios::trunc);
-  for (const auto& k : keep) out << k << "\n";
+  std::string text;
+  for (const auto& k : keep) text += k + "\n";
+  return replace_file(file, text);
 }
 
 }  // namespace
@@ -481,17 +500,22 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     auto p = agent.load_checkpoint(ckpt.string());
     if (!p) return std::move(p).error();
     prog = *p;
-    truncate_csv(o.out / run_files::curves_csv, prog.episodes, curves_csv_header);
-    truncate_csv(o.out / run_files::eval_csv, prog.episodes, eval_csv_header);
+    for (auto [file, header] : {std::pair{run_files::curves_csv, curves_csv_header},
+                                std::pair{run_files::eval_csv, eval_csv_header}})
+      if (auto r = truncate_csv(o.out / file, prog.episodes, header); !r)
+        return std::move(r).error();
   } else {
-    std::ofstream(o.out / run_files::curves_csv) << curves_csv_header << "\n";
-    std::ofstream(o.out / run_files::eval_csv) << eval_csv_header << "\n";
+    for (auto [file, header] : {std::pair{run_files::curves_csv, curves_csv_header},
+                                std::pair{run_files::eval_csv, eval_csv_header}})
+      if (auto r = replace_file(o.out / file, std::string(header) + "\n"); !r)
+        return std::move(r).error();
   }
-  {
-    std::ofstream c(o.out / run_files::config);
-    c << "# Resolved training configuration of this run (pegnav train)\n" << to_yaml(*cfg);
-    c << "# effective training parameters\n# episodes: " << tp.episodes << "\n";
-  }
+  if (auto r = replace_file(
+          o.out / run_files::config,
+          "# Resolved training configuration of this run (pegnav train)\n" + to_yaml(*cfg) +
+              "# effective training parameters\n# episodes: " + std::to_string(tp.episodes) + "\n");
+      !r)
+    return std::move(r).error();
   double best_spl = -1.0;
   {
     std::ifstream ev(o.out / run_files::eval_csv);

@@ -107,6 +107,27 @@ TEST_CASE("train: a short run writes checkpoints, model, curves, and --resume co
     CHECK(rows(o.out / run_files::curves_csv) == 8);
     CHECK(rows(o.out / run_files::eval_csv) == 2);
   }
+  SECTION("a kill in the middle of a checkpoint leaves the previous one to resume from") {
+    // What a kill leaves: the next checkpoint's files half written beside the previous ones
+    // (each is written to .tmp and renamed over the old), and a line of curves.csv cut short
+    // after the checkpoint (here "1", as a kill leaves the line of an episode 1x: its first
+    // column reads as an episode before the checkpoint).
+    for (const char* f : {run_files::checkpoint, run_files::replay, run_files::model,
+                          run_files::curves_csv, run_files::config})
+      std::ofstream(o.out / (std::string(f) + ".tmp"), std::ios::trunc) << "torn";
+    std::ofstream(o.out / run_files::curves_csv, std::ios::app) << "1";
+    TrainOptions again = o;
+    again.resume = true;
+    again.episodes = 8;
+    auto r2 = run_training(again, testing::built_plugins());
+    REQUIRE(r2.ok());
+    CHECK(r2->progress.episodes == 8);
+    CHECK(rows(o.out / run_files::curves_csv) == 8);  // the torn line is gone
+    std::ifstream in(o.out / run_files::curves_csv);
+    for (std::string line; std::getline(in, line);)
+      CHECK(std::count(line.begin(), line.end(), ',') == 11);
+    CHECK(learned::load_actor((o.out / run_files::model).string()).ok());
+  }
   SECTION("resume with a corrupt replay buffer is refused") {
     std::ofstream(o.out / run_files::replay, std::ios::trunc) << "garbage";
     TrainOptions again = o;
