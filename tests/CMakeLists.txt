@@ -11,3 +11,8 @@ add_test(NAME cli:faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh 
 add_test(NAME cli:resume_after_kill
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_test.sh $<TARGET_FILE:pegnav>)
 set_tests_properties(cli:faults cli:resume_after_kill PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+if(TARGET pegnav-train)
+  add_test(NAME cli:train_resume_after_kill
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:pegnav-train>)
+  set_tests_properties(cli:train_resume_after_kill PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+endif()

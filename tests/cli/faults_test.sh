@@ -31,8 +31,8 @@ config() {
 config healthy path_extended nearest_to_goal waypoint
 config throws path_extended "fault_policy, fault: throw, seed: 31" waypoint
 config out_of_range path_extended "fault_policy, fault: out_of_range, seed: 31" waypoint
-config sleeps path_extended "fault_policy, fault: sleep, sleep_s: 0.1, seed: 31" waypoint \
-  "decision_time_limit: 0.05"
+config sleeps path_extended "fault_policy, fault: sleep, sleep_s: 0.5, seed: 31" waypoint \
+  "decision_time_limit: 0.25"
 config nan_graph fault_extractor nearest_to_goal waypoint
 config nan_control path_extended nearest_to_goal "fault_controller, fault: nan"
 config never_arrives path_extended nearest_to_goal "fault_controller, fault: never_arrives" \
@@ -54,7 +54,7 @@ row() {
 for e in 0 1 2; do row healthy $e reached "goal reached"; done
 row throws 1 error "frontier policy: exception: fault_policy: thrown on purpose"
 row out_of_range 1 error "frontier policy: policy returned action"
-row sleeps 1 timeout "decision over decision_time_limit 0.05 s"
+row sleeps 1 timeout "decision over decision_time_limit 0.25 s"
 for n in throws out_of_range sleeps; do row $n 0 reached "goal reached"; row $n 2 reached "goal reached"; done
 for e in 0 1 2; do
   row nan_graph $e error "policy input: feature (0, 0) = nan outside [-1, 1]"
@@ -67,7 +67,7 @@ for want in "| throws | error | frontier policy: exception: fault_policy: thrown
             "| never_arrives | timeout | episode over episode_time_limit 0.5 s | 3 |"; do
   if grep -qF -- "$want" "$md"; then ok; else bad "summary.md lacks '$want'"; fi
 done
-if grep -q '"reason": "decision over decision_time_limit 0.05 s",' "$tmp/eval/summary.json"; then ok; else bad "summary.json lacks the sleeps failure"; fi
+if grep -q '"reason": "decision over decision_time_limit 0.25 s",' "$tmp/eval/summary.json"; then ok; else bad "summary.json lacks the sleeps failure"; fi
 
 # A map that does not load is a failed episode too; the other maps still run.
 "$pegnav" maps generate --difficulty easy --count 2 --seed 5 --out "$tmp/maps" > /dev/null
