@@ -116,7 +116,7 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
     if (!text) return std::move(text).error();
     auto parsed = parse_episodes_csv(*text);
     if (!parsed)
-      return make_error(Errc::invalid_input, csv.string() + ":" + parsed.error().message.substr(5) +
+      return make_error(Errc::invalid_input, csv.string() + ": " + parsed.error().message +
                                                  " (cannot resume: fix or remove the file)");
     if (parsed->complete_bytes == 0) {
       fs::remove(csv, ec);  // not even a complete header
@@ -153,8 +153,7 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
   auto text = files::read(csv);
   if (!text) return std::move(text).error();
   auto parsed = parse_episodes_csv(*text);
-  if (!parsed)
-    return make_error(Errc::internal, csv.string() + ":" + parsed.error().message.substr(5));
+  if (!parsed) return make_error(Errc::internal, csv.string() + ": " + parsed.error().message);
   std::map<std::string, std::size_t> config_index;
   for (std::size_t c = 0; c < o.configs.size(); ++c) config_index[o.configs[c].stem().string()] = c;
   auto& rows = parsed->rows;

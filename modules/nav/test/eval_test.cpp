@@ -315,6 +315,16 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   CHECK(fs::exists(dir.path / "part" / "summary.json"));
   CHECK(fs::exists(dir.path / "part" / "trajectories" / "greedy" / "2.csv"));
 
+  // Damage before the last line is not a kill: refused, not dropped.
+  const std::string good = slurp(csv);
+  std::ofstream(csv, std::ios::trunc)
+      << std::string(good).replace(good.find(",greedy,"), 8, ",gr\"eedy,");
+  auto damaged = run_eval_in(o, registry(), dir.path / "part", run);
+  REQUIRE_FALSE(damaged);
+  CHECK_THAT(damaged.error().message, Catch::Contains("episodes.csv: line 2: misplaced quote") &&
+                                          Catch::Contains("cannot resume"));
+  std::ofstream(csv, std::ios::trunc) << good;
+
   o.seed = 6;
   auto other = run_eval_in(o, registry(), dir.path / "part", run);
   REQUIRE_FALSE(other);
