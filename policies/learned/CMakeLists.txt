@@ -6,7 +6,7 @@ endif()
 
 add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp)
 target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav_policy_optimistic torch PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic torch PRIVATE ${CMAKE_DL_LIBS})
 pegnav_warnings(pegnav_learned)
 
 # Two halves (core/plugin_backend.hpp): the registered plugin has no LibTorch, so commands that
@@ -34,4 +34,4 @@ endif()
 
 pegnav_add_tests(learned_tests
   SOURCES test/network_test.cpp test/learned_policy_test.cpp test/planner_inputs_test.cpp
-  DEPS pegnav_learned)
+  DEPS pegnav_learned pegnav_policy_optimistic)

@@ -6,9 +6,9 @@
 
 #include <tuple>
 
-#include "optimistic/geodesic_cost.hpp"
 #include "pegnav/core/frontier_policy.hpp"
 #include "pegnav/core/params.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 
 namespace pegnav::policies {
 

@@ -19,7 +19,7 @@
 
 #include "learned/learned_policy.hpp"
 #include "learned/planner_inputs.hpp"
-#include "optimistic/geodesic_cost.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/config/config.hpp"
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
@@ -74,7 +74,7 @@ class LearnerPolicy {
     const std::size_t a = policies::choose_action(agent_->probabilities(*s), greedy_, rng_);
     std::vector<float> cost;
     if (teacher_.field) {
-      const auto c = policies::node_costs(in, *ctx.state, *teacher_.field, *teacher_.grid,
+      const auto c = node_costs(in, *ctx.state, *teacher_.field, *teacher_.grid,
                                           teacher_.search);
       for (const auto node : in.action_indices)
         cost.push_back(static_cast<float>(c[static_cast<std::size_t>(node)].total()));
@@ -144,7 +144,7 @@ struct Worker {
   Pipeline pipeline;
   std::vector<LearnerPolicy::Decision> log;
   std::unique_ptr<learned::PlannerInputs> planner;  ///< when the network reads them
-  policies::GoalFieldCache truth;                   ///< for the geodesic shaping
+  GoalFieldCache truth;                   ///< for the geodesic shaping
 
   static Result<Worker> make(const NavigatorConfig& cfg, const Registry& reg) {
     ComposeOptions co;
@@ -161,7 +161,7 @@ struct Worker {
   LearnerPolicy::Teacher truth_field(const Scenario& s) {
     const double clearance = pipeline.params.robot_radius;
     const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
-    return {&f, &truth.grid(), policies::field_search_radius(clearance, s.ground_truth)};
+    return {&f, &truth.grid(), field_search_radius(clearance, s.ground_truth)};
   }
 
   /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown).
@@ -170,7 +170,7 @@ struct Worker {
     const auto t = truth_field(s);
     std::vector<double> phi;
     for (const auto& d : log) {
-      const double g = policies::field_distance(*t.field, *t.grid, d.robot, t.search);
+      const double g = field_distance(*t.field, *t.grid, d.robot, t.search);
       phi.push_back(std::isfinite(g) ? tp.w_path * g : 0.0);
     }
     return phi;

@@ -31,8 +31,8 @@
 #include <cstddef>
 
 #include "learned/config.hpp"
-#include "optimistic/geodesic_cost.hpp"
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 
 namespace pegnav::learned {
 
@@ -60,7 +60,7 @@ class PlannerInputs {
  private:
   std::int64_t level_;
   PlannerInputParams p_;
-  policies::GoalFieldCache cache_;
+  GoalFieldCache cache_;
 };
 
 }  // namespace pegnav::learned

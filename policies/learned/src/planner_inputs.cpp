@@ -48,8 +48,8 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
   const DistanceField& field =
       cache_.get(*state.belief, state.goal, p_.clearance, /*unknown_as_free=*/true);
   const OccupancyGrid& grid = cache_.grid();
-  const double search = policies::field_search_radius(p_.clearance, grid);
-  const auto costs = policies::node_costs(in, state, field, grid, search);
+  const double search = field_search_radius(p_.clearance, grid);
+  const auto costs = node_costs(in, state, field, grid, search);
   double best = std::numeric_limits<double>::infinity();
   for (const auto a : in.action_indices)
     best = std::min(best, costs[static_cast<std::size_t>(a)].total());
@@ -66,7 +66,7 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
     out.features(i, feature::count + 2) =
         std::isfinite(best) ? unit(c.total() - best, p_.excess_scale) : 1.0f;
     out.features(i, feature::count + 3) =
-        unit(policies::unknown_metres(field, *state.belief, p, search), p_.distance_scale);
+        unit(unknown_metres(field, *state.belief, p, search), p_.distance_scale);
     if (level_ < 2) continue;
     const auto [u_near, o_near] = layout(*state.belief, p, p_.near);
     const auto [u_far, o_far] = layout(*state.belief, p, p_.far);

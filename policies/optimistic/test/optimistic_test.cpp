@@ -33,7 +33,8 @@ TEST_CASE("optimistic with an unknown_weight prefers routes through known free s
   // Known free everywhere but an unknown block x in [10, 20], y in [5, 15]. Robot (5, 10),
   // goal (25, 18.5). Frontier A (9.8, 10) faces the block: its straight line to the goal
   // (17.4 m, about 10 m of it in the block) is the shorter total. Frontier B (9.8, 16), beside
-  // the block, has a known straight route (15.4 m) and the longer total.
+  // the block, has a known straight route (15.4 m) and the longer total (the unknown metres
+  // of both routes: modules/geodesic/test).
   test::TwoFrontiers t;
   OccupancyGrid belief{150, 100, 0.2, {}, Cell::free};
   for (int y = 0; y < belief.height(); ++y)
@@ -43,15 +44,6 @@ TEST_CASE("optimistic with an unknown_weight prefers routes through known free s
     }
   t.build(&belief, {5, 10}, {9.8, 10}, {9.8, 16}, {25, 18.5});
   const PolicyContext ctx{&t.state, nullptr};
-
-  GoalFieldCache cache;
-  const DistanceField& field = cache.get(belief, t.state.goal, 0.25, /*unknown_as_free=*/true);
-  const double search = field_search_radius(0.25, cache.grid());
-  const double u_a = unknown_metres(field, belief, {9.8, 10}, search);
-  const double u_b = unknown_metres(field, belief, {9.8, 16}, search);
-  CHECK(u_a == Approx(10.2).margin(1.0));  // across the block
-  CHECK(u_b == 0.0);
-  CHECK(unknown_metres(field, belief, {22, 10}, search) == 0.0);  // past the block
 
   Optimistic plain(Optimistic::Params{});
   auto o = plain.select(t.in, ctx);
@@ -63,23 +55,6 @@ TEST_CASE("optimistic with an unknown_weight prefers routes through known free s
   auto c = careful.select(t.in, ctx);
   REQUIRE(c);
   CHECK(*c == 1);  // A's 10 m of assumed-free route cost more than B's 1 m longer total
-}
-
-TEST_CASE("optimistic computes the field once per belief and recomputes when it changes",
-          "[control][optimistic]") {
-  WallWorld w;
-  const PolicyContext ctx{&w.state, nullptr};
-  Optimistic opt(Optimistic::Params{});
-  REQUIRE(opt.select(w.in, ctx));
-  REQUIRE(opt.select(w.in, ctx));
-  CHECK(opt.cache().computations() == 1);
-  // Any change of the belief's content invalidates the field.
-  w.belief.set({10, 10}, Cell::occupied);
-  REQUIRE(opt.select(w.in, ctx));
-  CHECK(opt.cache().computations() == 2);
-  opt.reset(7);
-  REQUIRE(opt.select(w.in, ctx));
-  CHECK(opt.cache().computations() == 3);
 }
 
 TEST_CASE("optimistic uses the roadmap distance, not the straight line, to reach a node",

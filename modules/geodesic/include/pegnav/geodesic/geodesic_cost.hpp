@@ -1,7 +1,7 @@
 #pragma once
-/// What the optimistic and the oracle policies share: a geodesic field from the goal (cached
-/// by the grid's content, so a decision computes it once however often select() is called),
-/// Dijkstra distances on the roadmap from the robot vertex, and the choice
+/// What the optimistic, oracle and learned policies and the trainer share: a geodesic field
+/// from the goal (cached by the grid's content, so a decision computes it once however often
+/// select() is called), Dijkstra distances on the roadmap from the robot vertex, and the choice
 ///   argmin over action nodes a of  d_roadmap(robot, a) + d_geodesic(a, goal).
 /// Method, cost and fallbacks: docs/policies.md.
 
@@ -15,7 +15,7 @@
 #include "pegnav/core/roadmap.hpp"
 #include "pegnav/world/geodesic.hpp"
 
-namespace pegnav::policies {
+namespace pegnav {
 
 /// Shortest roadmap distance (metres, Boost.Graph Dijkstra over edge lengths) from `source`
 /// to every vertex; +inf where unreachable. An invalid source gives all +inf.
@@ -100,4 +100,4 @@ std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
                                double search, double unknown_weight = 0.0,
                                const OccupancyGrid* belief = nullptr);
 
-}  // namespace pegnav::policies
+}  // namespace pegnav

@@ -1,4 +1,4 @@
-#include "optimistic/geodesic_cost.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -6,7 +6,7 @@
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
-namespace pegnav::policies {
+namespace pegnav {
 
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -180,4 +180,4 @@ std::size_t select_by_geodesic(const PolicyInput& in, const NavState& state,
   return best;
 }
 
-}  // namespace pegnav::policies
+}  // namespace pegnav
