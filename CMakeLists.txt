@@ -18,6 +18,10 @@ endif()
 include(vendor.cmake)
 include(cmake/pegnav.cmake)
 
+# Fixtures that the tests and benchmarks of several modules share (headers only).
+add_library(pegnav_test_support INTERFACE)
+target_include_directories(pegnav_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
+
 if(PEGNAV_BUILD_TESTS)
   enable_testing()
   include(Catch)

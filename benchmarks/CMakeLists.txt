@@ -8,14 +8,15 @@ foreach(_m world sim mapgen roadmap viz nav)
     target_link_libraries(pegnav_bench PRIVATE pegnav::${_m})
   endif()
 endforeach()
-# The rendering benchmark draws the hand-made scene of the viz tests.
-target_include_directories(pegnav_bench PRIVATE ${PROJECT_SOURCE_DIR}/modules/viz/test)
+# The rendering and roadmap benchmarks use the tests' fixtures (the demo scene, the worlds).
+target_link_libraries(pegnav_bench PRIVATE pegnav_test_support)
 pegnav_warnings(pegnav_bench)
 
 # The learned policy's suite links LibTorch, so it is its own executable.
 if(PEGNAV_WITH_TORCH)
   add_executable(pegnav_learned_bench learned/learned_bench.cpp)
-  target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train pegnav::mapgen benchmark::benchmark)
+  target_link_libraries(pegnav_learned_bench PRIVATE pegnav::train pegnav::mapgen pegnav_test_support
+                                                     benchmark::benchmark)
   pegnav_warnings(pegnav_learned_bench)
 endif()
 if(TARGET pegnav_learned_bench)

@@ -12,7 +12,7 @@
 #include <map>
 #include <memory>
 
-#include "../modules/roadmap/test/test_world.hpp"  // maps and the ray-cast reveal
+#include "roadmap_worlds.hpp"  // maps and the ray-cast reveal
 #include "../plugins/graph_extractor/adjacent/adjacent.hpp"
 #include "../plugins/graph_extractor/clustered_frontiers/clustered_frontiers.hpp"
 #include "../plugins/graph_extractor/full_roadmap/full_roadmap.hpp"

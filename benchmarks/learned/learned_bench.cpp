@@ -13,33 +13,17 @@
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/train/sac.hpp"
+#include "random_graphs.hpp"
 
 namespace {
 
 using namespace pegnav;
 
 /// A path-extended-like graph: `n` nodes, a path of 3/4 of them (robot first), the rest
-/// frontiers hanging off random path nodes.
-/// `features` columns (the model's).
+/// frontiers hanging off random path nodes; `features` columns (the model's).
 std::shared_ptr<PolicyInput> graph(int n, std::uint64_t seed, std::int64_t features) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  auto in = std::make_shared<PolicyInput>();
   const int path = std::max(1, 3 * n / 4);
-  in->features = FeatureMatrix(n, features);
-  for (int i = 0; i < n; ++i) {
-    for (Eigen::Index f = 0; f < features; ++f) in->features(i, f) = u(rng);
-    in->positions.push_back({static_cast<double>(i), 0.0});
-    in->vertices.push_back(static_cast<RoadmapVertex>(i));
-  }
-  for (int i = 1; i < path; ++i) in->edges.push_back({i - 1, i});
-  std::uniform_int_distribution<int> at(0, path - 1);
-  for (int k = path; k < n; ++k) {
-    in->edges.push_back({at(rng), k});
-    in->action_indices.push_back(k);
-  }
-  in->robot_index = 0;
-  return in;
+  return std::make_shared<PolicyInput>(learned::test::random_graph(path, n - path, seed, features));
 }
 
 /// The shipped model (its sizes and weights), or the default sizes when it is missing.

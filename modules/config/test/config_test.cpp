@@ -1,11 +1,10 @@
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include "pegnav/config/config.hpp"
+#include "temp_dir.hpp"
 
 using namespace pegnav;
 namespace fs = std::filesystem;
@@ -20,20 +19,7 @@ constexpr const char* example = R"(navigator:
   motion_controller: {plugin: roadmap_astar, replan_steps: 10}
 )";
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("pegnav_config_test_" + std::to_string(::getpid()) + "_" +
-            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-    return path / name;
-  }
-};
+using pegnav::testing::TempDir;
 
 }  // namespace
 
@@ -99,7 +85,7 @@ TEST_CASE("extends merges a base file, the child wins", "[config]") {
   CHECK(cfg->frontier_policy.plugin == "random");
   CHECK(cfg->frontier_policy.values.at("seed_offset").file == child.string());
   CHECK(cfg->map_source.plugin == "dungeon_generator");
-  CHECK(cfg->map_source.values.at("difficulty").file == (dir.path / "base.yaml").string());
+  CHECK(cfg->map_source.values.at("difficulty").file == (dir.path() / "base.yaml").string());
 }
 
 TEST_CASE("extends reports missing files and cycles", "[config]") {
@@ -115,7 +101,7 @@ TEST_CASE("extends reports missing files and cycles", "[config]") {
   REQUIRE_FALSE(c);
   CHECK_THAT(c.error().message, Catch::Contains("cycle"));
 
-  auto none = load_navigator_config(dir.path / "absent.yaml");
+  auto none = load_navigator_config(dir.path() / "absent.yaml");
   REQUIRE_FALSE(none);
   CHECK(none.error().code == Errc::io);
 }

@@ -11,7 +11,7 @@
 #include "path_extended/path_extended.hpp"
 #include "pegnav/core/plugin.hpp"
 #include "pegnav/roadmap/planning.hpp"
-#include "test_world.hpp"
+#include "roadmap_worlds.hpp"
 #include "trajectory_graph/trajectory_graph.hpp"
 
 using namespace pegnav;

@@ -7,7 +7,7 @@
 #include "pegnav/roadmap/geometry.hpp"
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/roadmap/roadmap_builder.hpp"
-#include "test_world.hpp"
+#include "roadmap_worlds.hpp"
 
 using namespace pegnav;
 using namespace pegnav::testing;

@@ -1,7 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cairo.h>
 
 #include <cmath>
@@ -14,25 +12,14 @@
 #include <vector>
 
 #include "pegnav/viz/render.hpp"
+#include "temp_dir.hpp"
 
 using namespace pegnav;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("pegnav_viz_test_" + std::to_string(::getpid()) + "_" +
-            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using pegnav::testing::TempDir;
 
 Rgba8 to8(Rgba c) {
   auto b = [](double v) { return static_cast<std::uint8_t>(std::lround(v * 255.0)); };
@@ -243,7 +230,7 @@ TEST_CASE("render_png writes a PNG equal to the in-memory render", "[viz]") {
   scene.start = path.front();
   scene.goals = {path.back()};
   scene.title = "png";
-  const fs::path file = dir.path / "scene.png";
+  const fs::path file = dir.path() / "scene.png";
   REQUIRE(render_png(scene, file, style_px(200)));
   auto img = render(scene, style_px(200));
   REQUIRE(img);
@@ -272,7 +259,7 @@ TEST_CASE("render_png writes a PNG equal to the in-memory render", "[viz]") {
     clear.background = Rgba{0.0, 0.0, 0.0, 0.0};
     Scene points;
     points.trajectory = path;
-    const fs::path rgba = dir.path / "rgba.png";
+    const fs::path rgba = dir.path() / "rgba.png";
     REQUIRE(render_png(points, rgba, clear));
     auto mem = render(points, clear);
     REQUIRE(mem);
@@ -304,7 +291,7 @@ TEST_CASE("an unwritable path gives an error naming it", "[viz]") {
   Scene scene;
   scene.ground_truth = &g;
   SECTION("missing directory") {
-    const fs::path file = dir.path / "no_such_dir" / "out.png";
+    const fs::path file = dir.path() / "no_such_dir" / "out.png";
     auto r = render_png(scene, file);
     REQUIRE_FALSE(r);
     CHECK(r.error().code == Errc::io);
@@ -312,10 +299,10 @@ TEST_CASE("an unwritable path gives an error naming it", "[viz]") {
     CHECK_THAT(r.error().message, Catch::Contains("No such file"));
   }
   SECTION("the path is a directory") {
-    auto r = render_png(scene, dir.path);
+    auto r = render_png(scene, dir.path());
     REQUIRE_FALSE(r);
     CHECK(r.error().code == Errc::io);
-    CHECK_THAT(r.error().message, Catch::Contains(dir.path.string()));
+    CHECK_THAT(r.error().message, Catch::Contains(dir.path().string()));
   }
   SECTION("a write error (full disk) is reported") {
     if (fs::exists("/dev/full")) {
@@ -335,7 +322,7 @@ TEST_CASE("an unwritable path gives an error naming it", "[viz]") {
   SECTION("a bad scene names the file and the field") {
     const std::vector<Point2> bad{{0.0, std::numeric_limits<double>::quiet_NaN()}};
     scene.trajectory = bad;
-    const fs::path file = dir.path / "bad.png";
+    const fs::path file = dir.path() / "bad.png";
     auto r = render_png(scene, file);
     REQUIRE_FALSE(r);
     CHECK(r.error().code == Errc::invalid_input);
@@ -542,7 +529,7 @@ TEST_CASE("FrameWriter numbers frames and creates its directory", "[viz]") {
   TempDir dir;
   OccupancyGrid g = small_free_grid();
   std::vector<Point2> path{{2.5, 0.0}};
-  const fs::path frames = dir.path / "frames" / "ep0";
+  const fs::path frames = dir.path() / "frames" / "ep0";
   FrameWriter writer(frames, "step", style_px(100));
   CHECK(writer.next_path() == frames / "step_000000.png");
   for (int i = 0; i < 3; ++i) {
@@ -574,11 +561,11 @@ TEST_CASE("FrameWriter numbers frames and creates its directory", "[viz]") {
     CHECK_THAT(r.error().message, Catch::Contains("prefix 'a/b'"));
   }
   SECTION("a directory that cannot be created is named") {
-    std::ofstream(dir.path / "file") << "x";
-    FrameWriter bad(dir.path / "file" / "sub", "f");
+    std::ofstream(dir.path() / "file") << "x";
+    FrameWriter bad(dir.path() / "file" / "sub", "f");
     auto r = bad.add(scene);
     REQUIRE_FALSE(r);
     CHECK(r.error().code == Errc::io);
-    CHECK_THAT(r.error().message, Catch::Contains((dir.path / "file" / "sub").string()));
+    CHECK_THAT(r.error().message, Catch::Contains((dir.path() / "file" / "sub").string()));
   }
 }

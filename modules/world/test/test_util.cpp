@@ -2,29 +2,14 @@
 
 #include <png.h>
 
-#include <atomic>
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <random>
 #include <stdexcept>
 
 namespace pegnav::test {
 
 namespace fs = std::filesystem;
-
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  std::random_device rd;
-  path_ = fs::temp_directory_path() /
-          ("pegnav_world_test_" + std::to_string(rd()) + "_" + std::to_string(counter++));
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
 
 void write_raw_png(const fs::path& file, int width, int height, int channels,
                    const std::vector<std::uint8_t>& pixels, bool sixteen_bit) {

@@ -1,5 +1,5 @@
 #pragma once
-/// Helpers for the world tests: temp directories, raw libpng writers and ASCII grids.
+/// Helpers for the world tests: raw libpng writers and ASCII grids (and the shared TempDir).
 
 #include <cstdint>
 #include <filesystem>
@@ -7,22 +7,11 @@
 #include <vector>
 
 #include "pegnav/core/grid.hpp"
+#include "temp_dir.hpp"
 
 namespace pegnav::test {
 
-/// A fresh directory under the system temp dir, removed with its contents on destruction.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
+using pegnav::testing::TempDir;
 
 /// Writes `pixels` (top row first, `channels` bytes per pixel: 1 gray, 3 RGB, 4 RGBA) with
 /// libpng directly, bypassing the code under test. `sixteen_bit` writes 16-bit channels.

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "graphs.hpp"
+#include "random_graphs.hpp"
 #include "learned/learned_policy.hpp"
 #include "learned/network.hpp"
 #include "pegnav/core/plugin.hpp"

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "graphs.hpp"
+#include "random_graphs.hpp"
 #include "learned/network.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.

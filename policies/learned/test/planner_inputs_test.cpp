@@ -1,14 +1,13 @@
 // The planner inputs of the learned policy: the appended columns, their agreement with the
 // optimistic planner, and a learned model that reads them.
-#include <unistd.h>
-
 #include <filesystem>
 
 #include "learned/learned_policy.hpp"
 #include "learned/network.hpp"
 #include "learned/planner_inputs.hpp"
 #include "optimistic/optimistic.hpp"
-#include "optimistic/test/wall_world.hpp"
+#include "temp_dir.hpp"
+#include "wall_world.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.
 #include <catch2/catch.hpp>
@@ -19,15 +18,7 @@ using pegnav::policies::test::WallWorld;
 namespace fs = std::filesystem;
 
 namespace {
-/// A per-process temporary folder, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("pegnav_" + name + "_" + std::to_string(::getpid()))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using pegnav::testing::TempDir;
 
 /// Writes a small untrained actor that reads the planner inputs of `level`; returns its file.
 std::string planner_model(const fs::path& dir, std::uint64_t seed, std::int64_t level = 1) {
@@ -149,7 +140,7 @@ TEST_CASE("network config: the planner columns must be switched on to be read",
 TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]") {
   const TempDir dir("pi");
   policies::LearnedPolicy::Params p;
-  p.weights = planner_model(dir.path, 5);
+  p.weights = planner_model(dir.path(), 5);
   policies::LearnedPolicy policy(p);
   CHECK(policy.reads_planner_inputs());
   WallWorld w;
@@ -165,13 +156,13 @@ TEST_CASE("a model with planner inputs appends them itself", "[learned][planner]
   CHECK(*a == static_cast<std::size_t>(std::max_element(probs.begin(), probs.end()) -
                                        probs.begin()));
   // A level-2 model appends the layout columns too.
-  p.weights = planner_model(dir.path, 6, 2);
+  p.weights = planner_model(dir.path(), 6, 2);
   policies::LearnedPolicy layout(p);
   CHECK(layout.reads_planner_inputs());
   CHECK(layout.select(w.in, PolicyContext{&w.state, nullptr}).ok());
   // A paper-inputs model reads the graph as it comes.
-  REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir.path / "paper.pt").string()).ok());
-  p.weights = (dir.path / "paper.pt").string();
+  REQUIRE(save_actor(Actor(NetworkConfig{16, 2}), (dir.path() / "paper.pt").string()).ok());
+  p.weights = (dir.path() / "paper.pt").string();
   CHECK_FALSE(policies::LearnedPolicy(p).reads_planner_inputs());
 }
 
@@ -186,8 +177,8 @@ TEST_CASE("weights files without the planner_inputs entry still load", "[learned
                                              c.frontier_layers, c.hops, c.features},
                                             torch::kInt64));
   write_module(old, "actor", *actor);
-  old.save_to((dir.path / "old.pt").string());
-  auto loaded = load_actor((dir.path / "old.pt").string());
+  old.save_to((dir.path() / "old.pt").string());
+  auto loaded = load_actor((dir.path() / "old.pt").string());
   REQUIRE(loaded.ok());
   CHECK((*loaded)->config == c);
   CHECK((*loaded)->config.planner_inputs == 0);
@@ -197,7 +188,7 @@ TEST_CASE("decision_interval keeps the previous waypoint until that many metres 
           "[learned][planner]") {
   const TempDir dir("di");
   policies::LearnedPolicy::Params p;
-  p.weights = planner_model(dir.path, 9);
+  p.weights = planner_model(dir.path(), 9);
   WallWorld w;
   const PolicyContext ctx{&w.state, nullptr};
   // The free choice between A and B...

@@ -6,7 +6,7 @@
 #include "nearest_to_goal/nearest_to_goal.hpp"
 #include "optimistic/optimistic.hpp"
 #include "oracle/oracle.hpp"
-#include "optimistic/test/wall_world.hpp"
+#include "wall_world.hpp"
 #include "utility/utility.hpp"
 
 using namespace pegnav;

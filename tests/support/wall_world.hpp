@@ -1,6 +1,6 @@
 #pragma once
-// A belief with a known wall between robot and goal, shared by the tests of the optimistic
-// policy and of the learned policy's planner inputs.
+// A belief with a known wall between robot and goal, shared by the tests of the optimistic and
+// oracle policies and of the learned policy's planner inputs.
 #include "pegnav/core/frontier_policy.hpp"
 #include "pegnav/core/roadmap.hpp"
 

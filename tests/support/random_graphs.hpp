@@ -1,20 +1,22 @@
 #pragma once
-// Small policy graphs for the learned policy's tests: a path of `path` nodes (robot first) with
-// `frontiers` frontier nodes hanging off random path nodes, random features in [-1, 1].
+// Small policy graphs for the learned policy's tests and benchmarks: a path of `path` nodes
+// (robot first) with `frontiers` frontier nodes hanging off random path nodes, random features
+// in [-1, 1].
 #include <random>
 
 #include "pegnav/core/policy_input.hpp"
 
 namespace pegnav::learned::test {
 
-inline PolicyInput random_graph(int path, int frontiers, std::uint64_t seed) {
+inline PolicyInput random_graph(int path, int frontiers, std::uint64_t seed,
+                                Eigen::Index features = feature::count) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   PolicyInput in;
   const int n = path + frontiers;
-  in.features = FeatureMatrix(n, feature::count);
+  in.features = FeatureMatrix(n, features);
   for (int i = 0; i < n; ++i) {
-    for (int f = 0; f < feature::count; ++f) in.features(i, f) = u(rng);
+    for (Eigen::Index f = 0; f < features; ++f) in.features(i, f) = u(rng);
     in.positions.push_back({static_cast<double>(i), 0.0});
     in.vertices.push_back(static_cast<RoadmapVertex>(i));
   }
