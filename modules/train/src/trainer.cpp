@@ -400,18 +400,33 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
       out / run_files::curves_png);
 }
 
-Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registry) {
-  policies::tune_allocator_for_torch();
+namespace {
+
+/// The navigator config and the training parameters of a run (`--episodes` wins).
+struct Setup {
+  NavigatorConfig cfg;
+  TrainParams tp;
+};
+
+Result<Setup> load_setup(const TrainOptions& o) {
   auto cfg = load_navigator_config(o.config, o.overrides);
   if (!cfg) return std::move(cfg).error();
-  auto tp_r = parse_params<TrainParams>(cfg->training);
-  if (!tp_r) return std::move(tp_r).error();
-  TrainParams tp = *tp_r;
-  if (o.episodes > 0) tp.episodes = o.episodes;
-  const fs::path maps = !o.maps.empty() ? o.maps : fs::path(tp.maps);
+  auto tp = parse_params<TrainParams>(cfg->training);
+  if (!tp) return std::move(tp).error();
+  if (o.episodes > 0) tp->episodes = o.episodes;
+  return Setup{std::move(*cfg), *tp};
+}
 
-  // Tasks: maps (training split / held-back validation split) or generated seeds.
-  std::vector<Task> train_tasks, val_tasks;
+struct Tasks {
+  std::vector<Task> train, validation;
+};
+
+/// Maps (the training split and the first half of the held-back maps, which also makes the
+/// map source dungeon_png) or generated seeds (no training tasks; a fixed validation set of
+/// seeds no training episode uses).
+Result<Tasks> make_tasks(const TrainOptions& o, const TrainParams& tp, NavigatorConfig& cfg) {
+  const fs::path maps = !o.maps.empty() ? o.maps : fs::path(tp.maps);
+  Tasks t;
   if (!maps.empty()) {
     EvalOptions eo;
     eo.maps_dir = maps;
@@ -426,35 +441,37 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     const std::int64_t val_end = n - tp.holdout + (tp.holdout + 1) / 2;
     for (std::int64_t i = 0; i < n; ++i) {
       const auto& f = (*files)[static_cast<std::size_t>(i)];
-      Task t{f.map, f.map_path, 0};
+      Task task{f.map, f.map_path, 0};
       if (i < n - tp.holdout)
-        train_tasks.push_back(t);
+        t.train.push_back(task);
       else if (i < val_end)
-        val_tasks.push_back(t);
+        t.validation.push_back(task);
     }
-    if (val_tasks.empty() && tp.eval_every > 0)
+    if (t.validation.empty() && tp.eval_every > 0)
       return make_error(Errc::invalid_input,
                         fmt::format("{}: training.holdout {} leaves no validation map for the "
                                     "periodic evaluation (hold back at least 2, or set "
                                     "training.eval_every: 0)",
                                     maps.string(), tp.holdout));
-    auto& ms = cfg->map_source;
+    auto& ms = cfg.map_source;
     if (ms.plugin != "dungeon_png") ms.values.clear();
     ms.plugin = "dungeon_png";
-  } else if (cfg->map_source.plugin.empty()) {
+  } else if (cfg.map_source.plugin.empty()) {
     return make_error(Errc::invalid_input,
                       o.config.string() + ": no training maps (give --maps DIR, training.maps, "
                                           "or a navigator.map_source)");
   }
-  if (val_tasks.empty())  // generated: a fixed validation set of seeds no training episode uses
+  if (t.validation.empty())
     for (std::int64_t i = 0; i < tp.eval_episodes; ++i)
-      val_tasks.push_back({fmt::format("validation:{}", i), "",
-                           (1ULL << 62) + static_cast<std::uint64_t>(i)});
-  if (static_cast<std::int64_t>(val_tasks.size()) > tp.eval_episodes)
-    val_tasks.resize(static_cast<std::size_t>(tp.eval_episodes));
+      t.validation.push_back(
+          {fmt::format("validation:{}", i), "", (1ULL << 62) + static_cast<std::uint64_t>(i)});
+  if (static_cast<std::int64_t>(t.validation.size()) > tp.eval_episodes)
+    t.validation.resize(static_cast<std::size_t>(tp.eval_episodes));
+  return t;
+}
 
-  // Run directory.
-  std::error_code ec;
+/// `--resume` needs a checkpoint in `--out`, a new run an `--out` without one.
+Result<void> prepare_run_dir(const TrainOptions& o) {
   const fs::path ckpt = o.out / run_files::checkpoint;
   if (o.resume && !fs::exists(ckpt))
     return make_error(Errc::invalid_input,
@@ -464,82 +481,179 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     return make_error(Errc::invalid_input,
                       o.out.string() + ": already holds a training run (use --resume to continue "
                                        "it, or another --out)");
+  std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return make_error(Errc::io, o.out.string() + ": " + ec.message());
+  return ok();
+}
 
+Result<std::vector<Worker>> make_workers(const NavigatorConfig& cfg, const Registry& registry,
+                                         std::int64_t n) {
   std::vector<Worker> workers;
-  for (std::int64_t i = 0; i < tp.threads; ++i) {
-    auto w = Worker::make(*cfg, registry);
+  for (std::int64_t i = 0; i < n; ++i) {
+    auto w = Worker::make(cfg, registry);
     if (!w) return std::move(w).error();
     workers.push_back(std::move(*w));
   }
+  return workers;
+}
 
-  set_torch_threads(static_cast<int>(tp.torch_threads));
-  SacAgent agent(tp.network(), tp.sac(), o.seed);
-  Progress prog;
-  if (o.resume) {
-    auto p = agent.load_checkpoint(ckpt.string());
-    if (!p) return std::move(p).error();
-    prog = *p;
-    truncate_csv(o.out / run_files::curves_csv, prog.episodes, curves_csv_header);
-    truncate_csv(o.out / run_files::eval_csv, prog.episodes, eval_csv_header);
-  } else {
-    std::ofstream(o.out / run_files::curves_csv) << curves_csv_header << "\n";
-    std::ofstream(o.out / run_files::eval_csv) << eval_csv_header << "\n";
-  }
-  {
-    std::ofstream c(o.out / run_files::config);
-    c << "# Resolved training configuration of this run (pegnav train)\n" << to_yaml(*cfg);
-    c << "# effective training parameters\n# episodes: " << tp.episodes << "\n";
-  }
-  double best_spl = -1.0;
-  {
-    std::ifstream ev(o.out / run_files::eval_csv);
-    std::string line;
-    std::getline(ev, line);
-    while (std::getline(ev, line)) {
-      const auto f = split_csv(line);
-      if (f.size() == 7) best_spl = std::max(best_spl, std::stod(f[4]));
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// A run in progress: the agent, its progress, the replay buffer, the logs of the run
+/// directory. `open` starts or resumes it, each `step` collects one batch of episodes (one per
+/// thread), learns from it, and evaluates and checkpoints when due; `finish` writes the last
+/// checkpoint.
+class Training {
+ public:
+  Training(const TrainOptions& o, const TrainParams& tp, std::vector<Worker> workers, Tasks tasks)
+      : o_(o),
+        tp_(tp),
+        workers_(std::move(workers)),
+        tasks_(std::move(tasks)),
+        agent_(tp.network(), tp.sac(), o.seed),
+        ckpt_(o.out / run_files::checkpoint),
+        replay_file_(o.out / run_files::replay),
+        replay_(static_cast<std::size_t>(tp.replay_capacity)),
+        bar_(o.progress) {}
+
+  /// Resumes from the checkpoint (dropping what was logged after it) or starts the logs;
+  /// writes the resolved config, reads the best validation SPL so far, reloads the replay.
+  Result<void> open(const NavigatorConfig& cfg) {
+    if (o_.resume) {
+      auto p = agent_.load_checkpoint(ckpt_.string());
+      if (!p) return std::move(p).error();
+      prog_ = *p;
+      truncate_csv(o_.out / run_files::curves_csv, prog_.episodes, curves_csv_header);
+      truncate_csv(o_.out / run_files::eval_csv, prog_.episodes, eval_csv_header);
+    } else {
+      std::ofstream(o_.out / run_files::curves_csv) << curves_csv_header << "\n";
+      std::ofstream(o_.out / run_files::eval_csv) << eval_csv_header << "\n";
     }
-  }
-
-  // The experience of a resumed run (runs checkpointed before the buffer was saved refill it).
-  const fs::path replay_file = o.out / run_files::replay;
-  ReplayBuffer replay(static_cast<std::size_t>(tp.replay_capacity));
-  if (o.resume && fs::exists(replay_file)) {
-    auto loaded = ReplayBuffer::load(replay_file, static_cast<std::size_t>(tp.replay_capacity));
-    if (!loaded) return std::move(loaded).error();
-    replay = std::move(*loaded);
-  }
-  std::mt19937_64 rng(mix(o.seed, static_cast<std::uint64_t>(prog.episodes)));
-  Bar bar(o.progress);
-  std::ofstream curves(o.out / run_files::curves_csv, std::ios::app);
-  std::ofstream evals(o.out / run_files::eval_csv, std::ios::app);
-  const auto t0 = Clock::now();
-  const double wall0 = prog.wall_s;
-  double update_credit = 0.0;
-  double recent_reward = 0.0, recent_success = 0.0;
-  double rollout_s = 0.0, update_s = 0.0, env_steps = 0.0, updates_here = 0.0;
-
-  auto checkpoint = [&]() -> Result<void> {
-    prog.wall_s = wall0 + std::chrono::duration<double>(Clock::now() - t0).count();
-    curves.flush();
-    evals.flush();
-    if (auto r = agent.save_checkpoint(ckpt.string(), prog); !r) return r;
-    if (auto r = replay.save(replay_file); !r) return r;
-    if (auto r = agent.export_actor((o.out / run_files::model).string()); !r) return r;
-    if (prog.episodes >= 1) {
-      auto r = write_curves({o.out}, o.out / "plot", std::max<std::int64_t>(1, prog.episodes / 60));
-      if (r) {
-        fs::rename(o.out / "plot" / run_files::curves_png, o.out / run_files::curves_png, ec);
-        fs::remove_all(o.out / "plot", ec);
+    {
+      std::ofstream c(o_.out / run_files::config);
+      c << "# Resolved training configuration of this run (pegnav train)\n" << to_yaml(cfg);
+      c << "# effective training parameters\n# episodes: " << tp_.episodes << "\n";
+    }
+    {
+      std::ifstream ev(o_.out / run_files::eval_csv);
+      std::string line;
+      std::getline(ev, line);
+      while (std::getline(ev, line)) {
+        const auto f = split_csv(line);
+        if (f.size() == 7) best_spl_ = std::max(best_spl_, std::stod(f[4]));
       }
     }
+    // The experience of a resumed run (runs checkpointed before the buffer was saved refill it).
+    if (o_.resume && fs::exists(replay_file_)) {
+      auto loaded = ReplayBuffer::load(replay_file_, static_cast<std::size_t>(tp_.replay_capacity));
+      if (!loaded) return std::move(loaded).error();
+      replay_ = std::move(*loaded);
+    }
+    rng_.seed(mix(o_.seed, static_cast<std::uint64_t>(prog_.episodes)));
+    curves_.open(o_.out / run_files::curves_csv, std::ios::app);
+    evals_.open(o_.out / run_files::eval_csv, std::ios::app);
+    t0_ = Clock::now();
+    wall0_ = prog_.wall_s;
     return ok();
-  };
+  }
 
-  auto evaluate = [&]() -> Result<void> {
-    auto res = run_parallel(workers, agent, val_tasks, true, tp);
+  bool done() const { return prog_.episodes >= tp_.episodes; }
+
+  Result<void> step() {
+    const auto batch = next_batch();
+    const auto k = static_cast<std::int64_t>(batch.size());
+    if (auto r = collect(batch); !r) return r;
+    learn();
+    const bool ck = prog_.episodes % tp_.checkpoint_every < k || prog_.episodes >= tp_.episodes;
+    bar_.show(prog_.episodes, tp_.episodes, recent_reward_, recent_success_, agent_.alpha(),
+              prog_.updates,
+              static_cast<double>(prog_.episodes) / std::max(seconds_since(t0_), 1e-9), ck);
+    if (tp_.eval_every > 0 && prog_.episodes % tp_.eval_every < k)
+      if (auto r = evaluate(); !r) return r;
+    if (ck) return checkpoint();
+    return ok();
+  }
+
+  Result<TrainSummary> finish() {
+    bar_.end();
+    if (auto r = checkpoint(); !r) return std::move(r).error();
+    TrainSummary s;
+    s.progress = prog_;
+    s.best_eval_spl = best_spl_;
+    s.env_steps_per_s = rollout_s_ > 0 ? env_steps_ / rollout_s_ : 0.0;
+    s.updates_per_s = update_s_ > 0 ? updates_here_ / update_s_ : 0.0;
+    s.model = o_.out / run_files::model;
+    return s;
+  }
+
+ private:
+  /// One task per thread (fewer at the end); its seed decides the map drawn from the split.
+  std::vector<Task> next_batch() const {
+    std::vector<Task> batch;
+    const auto k = std::min<std::int64_t>(tp_.threads, tp_.episodes - prog_.episodes);
+    for (std::int64_t i = 0; i < k; ++i) {
+      const std::uint64_t seed = mix(o_.seed, static_cast<std::uint64_t>(prog_.episodes + i));
+      if (!tasks_.train.empty()) {
+        Task t = tasks_.train[seed % tasks_.train.size()];
+        t.seed = seed;
+        batch.push_back(t);
+      } else {
+        batch.push_back(
+            {fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)});
+      }
+    }
+    return batch;
+  }
+
+  /// Runs the batch, stores its transitions and logs one curves.csv row per episode.
+  Result<void> collect(const std::vector<Task>& batch) {
+    const auto r0 = Clock::now();
+    auto rollouts = run_parallel(workers_, agent_, batch, false, tp_);
+    if (!rollouts) return std::move(rollouts).error();
+    rollout_s_ += seconds_since(r0);
+    for (const auto& r : *rollouts) env_steps_ += static_cast<double>(r.result.steps);
+    for (auto& r : *rollouts) {
+      ++prog_.episodes;
+      for (auto& t : r.transitions) {
+        replay_.push(std::move(t));
+        ++prog_.transitions;
+        update_credit_ += tp_.updates_per_transition;
+      }
+      recent_reward_ = prog_.episodes == 1 ? r.reward : 0.95 * recent_reward_ + 0.05 * r.reward;
+      recent_success_ = prog_.episodes == 1 ? (r.result.success ? 1.0 : 0.0)
+                                            : 0.95 * recent_success_ + 0.05 * r.result.success;
+      curves_ << fmt::format("{},{},{},{:.4f},{},{},{},{:.3f},{:.4f},{:.5f},{},{:.1f}\n",
+                             prog_.episodes, r.result.seed, r.result.map, r.reward, r.result.steps,
+                             r.result.decisions, r.result.success ? 1 : 0, r.result.path_length_m,
+                             r.result.spl, agent_.alpha(), prog_.updates,
+                             wall0_ + seconds_since(t0_));
+    }
+    curves_.flush();
+    return ok();
+  }
+
+  /// The SAC updates the collected transitions paid for, once the buffer holds the warm-up.
+  void learn() {
+    if (static_cast<std::int64_t>(replay_.size()) < tp_.warmup_transitions) {
+      update_credit_ = 0.0;
+      return;
+    }
+    const auto u0 = Clock::now();
+    for (; update_credit_ >= 1.0; update_credit_ -= 1.0) {
+      const auto b = replay_.sample(static_cast<std::size_t>(tp_.batch_size), rng_);
+      agent_.update(b);
+      ++prog_.updates;
+      ++updates_here_;
+    }
+    update_s_ += seconds_since(u0);
+  }
+
+  /// Greedy episodes on the validation tasks: one eval.csv row; best.pt on a new best SPL.
+  Result<void> evaluate() {
+    auto res = run_parallel(workers_, agent_, tasks_.validation, true, tp_);
     if (!res) return std::move(res).error();
     double sr = 0, spl_sum = 0, rew = 0, steps = 0;
     for (const auto& r : *res) {
@@ -549,88 +663,76 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
       steps += static_cast<double>(r.result.steps);
     }
     const double n = static_cast<double>(res->size());
-    evals << fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{:.1f}\n", prog.episodes, prog.updates,
-                         res->size(), sr / n, spl_sum / n, rew / n, steps / n);
-    evals.flush();
-    if (spl_sum / n > best_spl) {
-      best_spl = spl_sum / n;
-      if (auto r = agent.export_actor((o.out / run_files::best).string()); !r) return r;
+    evals_ << fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{:.1f}\n", prog_.episodes, prog_.updates,
+                          res->size(), sr / n, spl_sum / n, rew / n, steps / n);
+    evals_.flush();
+    if (spl_sum / n > best_spl_) {
+      best_spl_ = spl_sum / n;
+      if (auto r = agent_.export_actor((o_.out / run_files::best).string()); !r) return r;
     }
-    if (o.progress)
+    if (o_.progress)
       std::fprintf(stderr, "%sheld-back evaluation after %lld episodes: SR %.3f  SPL %.3f\n",
-                   isatty(fileno(stderr)) ? "\n" : "", static_cast<long long>(prog.episodes),
+                   isatty(fileno(stderr)) ? "\n" : "", static_cast<long long>(prog_.episodes),
                    sr / n, spl_sum / n);
     return ok();
-  };
-
-  while (prog.episodes < tp.episodes) {
-    // Collect one episode per thread.
-    std::vector<Task> batch;
-    const auto k = std::min<std::int64_t>(tp.threads, tp.episodes - prog.episodes);
-    for (std::int64_t i = 0; i < k; ++i) {
-      const std::uint64_t seed = mix(o.seed, static_cast<std::uint64_t>(prog.episodes + i));
-      if (!train_tasks.empty()) {
-        Task t = train_tasks[seed % train_tasks.size()];
-        t.seed = seed;
-        batch.push_back(t);
-      } else {
-        batch.push_back({fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)});
-      }
-    }
-    const auto r0 = Clock::now();
-    auto rollouts = run_parallel(workers, agent, batch, false, tp);
-    if (!rollouts) return std::move(rollouts).error();
-    rollout_s += std::chrono::duration<double>(Clock::now() - r0).count();
-    for (const auto& r : *rollouts) env_steps += static_cast<double>(r.result.steps);
-    for (auto& r : *rollouts) {
-      ++prog.episodes;
-      for (auto& t : r.transitions) {
-        replay.push(std::move(t));
-        ++prog.transitions;
-        update_credit += tp.updates_per_transition;
-      }
-      recent_reward = prog.episodes == 1 ? r.reward : 0.95 * recent_reward + 0.05 * r.reward;
-      recent_success = prog.episodes == 1 ? (r.result.success ? 1.0 : 0.0)
-                                          : 0.95 * recent_success + 0.05 * r.result.success;
-      curves << fmt::format(
-          "{},{},{},{:.4f},{},{},{},{:.3f},{:.4f},{:.5f},{},{:.1f}\n", prog.episodes,
-          r.result.seed, r.result.map, r.reward, r.result.steps, r.result.decisions,
-          r.result.success ? 1 : 0, r.result.path_length_m, r.result.spl, agent.alpha(),
-          prog.updates,
-          wall0 + std::chrono::duration<double>(Clock::now() - t0).count());
-    }
-    curves.flush();
-    // Updates.
-    if (static_cast<std::int64_t>(replay.size()) >= tp.warmup_transitions) {
-      const auto u0 = Clock::now();
-      for (; update_credit >= 1.0; update_credit -= 1.0) {
-        const auto b = replay.sample(static_cast<std::size_t>(tp.batch_size), rng);
-        agent.update(b);
-        ++prog.updates;
-        ++updates_here;
-      }
-      update_s += std::chrono::duration<double>(Clock::now() - u0).count();
-    } else {
-      update_credit = 0.0;
-    }
-    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    const bool ck = prog.episodes % tp.checkpoint_every < k || prog.episodes >= tp.episodes;
-    bar.show(prog.episodes, tp.episodes, recent_reward, recent_success, agent.alpha(),
-             prog.updates, static_cast<double>(prog.episodes) / std::max(elapsed, 1e-9), ck);
-    if (tp.eval_every > 0 && prog.episodes % tp.eval_every < k)
-      if (auto r = evaluate(); !r) return std::move(r).error();
-    if (ck)
-      if (auto r = checkpoint(); !r) return std::move(r).error();
   }
-  bar.end();
-  if (auto r = checkpoint(); !r) return std::move(r).error();
-  TrainSummary s;
-  s.progress = prog;
-  s.best_eval_spl = best_spl;
-  s.env_steps_per_s = rollout_s > 0 ? env_steps / rollout_s : 0.0;
-  s.updates_per_s = update_s > 0 ? updates_here / update_s : 0.0;
-  s.model = o.out / run_files::model;
-  return s;
+
+  /// checkpoint.pt, replay, model.pt and curves.png.
+  Result<void> checkpoint() {
+    prog_.wall_s = wall0_ + seconds_since(t0_);
+    curves_.flush();
+    evals_.flush();
+    if (auto r = agent_.save_checkpoint(ckpt_.string(), prog_); !r) return r;
+    if (auto r = replay_.save(replay_file_); !r) return r;
+    if (auto r = agent_.export_actor((o_.out / run_files::model).string()); !r) return r;
+    if (prog_.episodes >= 1) {
+      auto r =
+          write_curves({o_.out}, o_.out / "plot", std::max<std::int64_t>(1, prog_.episodes / 60));
+      if (r) {
+        std::error_code ec;
+        fs::rename(o_.out / "plot" / run_files::curves_png, o_.out / run_files::curves_png, ec);
+        fs::remove_all(o_.out / "plot", ec);
+      }
+    }
+    return ok();
+  }
+
+  const TrainOptions& o_;
+  const TrainParams tp_;
+  std::vector<Worker> workers_;
+  const Tasks tasks_;
+  SacAgent agent_;
+  Progress prog_;
+  const fs::path ckpt_, replay_file_;
+  ReplayBuffer replay_;
+  std::mt19937_64 rng_;  ///< draws the update batches
+  Bar bar_;
+  std::ofstream curves_, evals_;
+  Clock::time_point t0_;
+  double wall0_ = 0.0;
+  double best_spl_ = -1.0;
+  double update_credit_ = 0.0;
+  double recent_reward_ = 0.0, recent_success_ = 0.0;
+  double rollout_s_ = 0.0, update_s_ = 0.0, env_steps_ = 0.0, updates_here_ = 0.0;
+};
+
+}  // namespace
+
+Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registry) {
+  policies::tune_allocator_for_torch();
+  auto setup = load_setup(o);
+  if (!setup) return std::move(setup).error();
+  auto tasks = make_tasks(o, setup->tp, setup->cfg);
+  if (!tasks) return std::move(tasks).error();
+  if (auto r = prepare_run_dir(o); !r) return std::move(r).error();
+  auto workers = make_workers(setup->cfg, registry, setup->tp.threads);
+  if (!workers) return std::move(workers).error();
+  set_torch_threads(static_cast<int>(setup->tp.torch_threads));
+  Training run(o, setup->tp, std::move(*workers), std::move(*tasks));
+  if (auto r = run.open(setup->cfg); !r) return std::move(r).error();
+  while (!run.done())
+    if (auto r = run.step(); !r) return std::move(r).error();
+  return run.finish();
 }
 
 }  // namespace pegnav::train
