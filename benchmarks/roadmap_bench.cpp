@@ -12,15 +12,16 @@
 #include <map>
 #include <memory>
 
-#include "roadmap_worlds.hpp"  // maps and the ray-cast reveal
 #include "../plugins/graph_extractor/adjacent/adjacent.hpp"
 #include "../plugins/graph_extractor/clustered_frontiers/clustered_frontiers.hpp"
 #include "../plugins/graph_extractor/full_roadmap/full_roadmap.hpp"
 #include "../plugins/graph_extractor/isolated_frontiers/isolated_frontiers.hpp"
 #include "../plugins/graph_extractor/path_extended/path_extended.hpp"
 #include "../plugins/graph_extractor/trajectory_graph/trajectory_graph.hpp"
+#include "pegnav/core/random.hpp"
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/roadmap/roadmap_builder.hpp"
+#include "roadmap_worlds.hpp"  // maps and the ray-cast reveal
 
 namespace {
 
@@ -43,10 +44,10 @@ const Synthetic& synthetic(int n) {
   Synthetic& w = *slot;
   w.side = static_cast<int>(std::ceil(std::sqrt(n)));
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
   auto id = [&](int x, int y) { return static_cast<RoadmapVertex>(y * w.side + x); };
   for (int i = 0; i < n; ++i)
-    add_node(w.g, {1.2 * (i % w.side) + jitter(rng), 1.2 * (i / w.side) + jitter(rng)});
+    add_node(w.g, {1.2 * (i % w.side) + uniform_real(rng, -0.3, 0.3),
+                   1.2 * (i / w.side) + uniform_real(rng, -0.3, 0.3)});
   for (int i = 0; i < n; ++i) {
     const int x = i % w.side, y = i / w.side;
     for (auto [dx, dy] : {std::pair{1, 0}, {0, 1}, {1, 1}})

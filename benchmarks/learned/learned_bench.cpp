@@ -78,9 +78,9 @@ void BM_planner_inputs(benchmark::State& st) {
   auto in = graph(n, 3, feature::count);
   Roadmap roadmap;
   std::mt19937_64 rng(5);
-  std::uniform_int_distribution<std::size_t> pick(0, known_free.size() - 1);
   for (int i = 0; i < n; ++i) {
-    in->positions[static_cast<std::size_t>(i)] = i == 0 ? start : known_free[pick(rng)];
+    in->positions[static_cast<std::size_t>(i)] =
+        i == 0 ? start : known_free[uniform_index(rng, known_free.size())];
     in->vertices[static_cast<std::size_t>(i)] =
         add_node(roadmap, in->positions[static_cast<std::size_t>(i)]);
   }
@@ -108,8 +108,8 @@ void BM_sac_update(benchmark::State& st) {
   train::SacAgent agent(shipped()->config, train::SacParams{}, 0);
   train::ReplayBuffer replay(2048);
   std::mt19937_64 rng(2);
-  std::uniform_int_distribution<int> size(static_cast<int>(st.range(0)) / 2,
-                                          3 * static_cast<int>(st.range(0)) / 2);
+  const int lo = static_cast<int>(st.range(0)) / 2, hi = 3 * static_cast<int>(st.range(0)) / 2;
+  auto size = [&](std::mt19937_64& r) { return uniform_int(r, lo, hi); };
   for (int i = 0; i < 512; ++i) {
     const std::int64_t f = agent.network().features;
     auto s = graph(size(rng), rng(), f), n = graph(size(rng), rng(), f);

@@ -6,6 +6,7 @@
 
 #include "pegnav/core/frontier_policy.hpp"
 #include "pegnav/core/params.hpp"
+#include "pegnav/core/random.hpp"
 
 namespace pegnav::policies {
 
@@ -24,8 +25,7 @@ class RandomPolicy {
   explicit RandomPolicy(const Params& p) : p_(p), rng_(p.seed_offset) {}
 
   Result<std::size_t> select(const PolicyInput& in, const PolicyContext&) {
-    std::uniform_int_distribution<std::size_t> pick(0, in.action_indices.size() - 1);
-    return pick(rng_);
+    return uniform_index(rng_, in.action_indices.size());
   }
   void reset(std::uint64_t seed) { rng_.seed(seed + p_.seed_offset); }
 

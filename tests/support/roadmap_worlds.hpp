@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pegnav/core/grid.hpp"
+#include "pegnav/core/random.hpp"
 
 namespace pegnav::testing {
 
@@ -25,9 +26,9 @@ inline OccupancyGrid random_rooms(std::uint64_t seed, int width, int height, int
     g.set({width - 1, y}, Cell::occupied);
   }
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> px(1, width - 2), py(1, height - 2), size(2, 14);
   for (int i = 0; i < obstacles; ++i) {
-    const int x0 = px(rng), y0 = py(rng), w = size(rng), h = size(rng);
+    const int x0 = uniform_int(rng, 1, width - 2), y0 = uniform_int(rng, 1, height - 2);
+    const int w = uniform_int(rng, 2, 14), h = uniform_int(rng, 2, 14);
     for (int y = y0; y < std::min(height - 1, y0 + h); ++y)
       for (int x = x0; x < std::min(width - 1, x0 + w); ++x) g.set({x, y}, Cell::occupied);
   }

@@ -6,15 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/world/geodesic.hpp"
-#include "random.hpp"
 
 namespace pegnav {
 
 namespace {
-
-using detail::mix_seed;
-using detail::Rng;
 
 /// Seeds of the layout and of the goal draw are decorrelated per level, so that
 /// `easy:7` and `complex:7` do not share their first rooms.
@@ -83,8 +80,8 @@ Rect grow(Rect r, int by) {
 
 /// Even tile offset in [0, span], so that rooms and corridors stay on the dataset's 32-px
 /// lattice (its rooms start on even tiles).
-int even_offset(Rng& rng, int span) {
-  return span <= 0 ? 0 : 2 * rng.range(0, span / 2);
+int even_offset(std::mt19937_64& rng, int span) {
+  return span <= 0 ? 0 : 2 * uniform_int(rng, 0, span / 2);
 }
 
 struct Layout {
@@ -130,7 +127,7 @@ struct Layout {
   }
 
   /// Corridor from room i to one of the `choices` nearest rooms it is not linked with yet.
-  void close_loop(Rng& rng, std::size_t i, int choices) {
+  void close_loop(std::mt19937_64& rng, std::size_t i, int choices) {
     links.resize(rooms.size());
     std::vector<std::size_t> candidates;
     for (const std::size_t j : nearest_to(i)) {
@@ -139,8 +136,8 @@ struct Layout {
       if (static_cast<int>(candidates.size()) == choices) break;
     }
     if (candidates.empty()) return;
-    const std::size_t j =
-        candidates[static_cast<std::size_t>(rng.range(0, static_cast<int>(candidates.size()) - 1))];
+    const std::size_t j = candidates[static_cast<std::size_t>(
+        uniform_int(rng, 0, static_cast<int>(candidates.size()) - 1))];
     connect(rng, rooms[i], rooms[j]);
     link(i, j);
   }
@@ -162,11 +159,11 @@ struct Layout {
   }
 
   /// A room of random size at a random even position, clear of free space by room_gap.
-  bool add_room(Rng& rng, const LevelParams& lv) {
+  bool add_room(std::mt19937_64& rng, const LevelParams& lv) {
     for (int attempt = 0; attempt < 200; ++attempt) {
       Rect r;
-      r.w = rng.range(lv.room_min, lv.room_max);
-      r.h = rng.range(lv.room_min, lv.room_max);
+      r.w = uniform_int(rng, lv.room_min, lv.room_max);
+      r.h = uniform_int(rng, lv.room_min, lv.room_max);
       const int sx = hi_x - lo_x - r.w, sy = hi_y - lo_y - r.h;
       if (sx < 0 || sy < 0) continue;
       r.x = lo_x + even_offset(rng, sx);
@@ -188,27 +185,28 @@ struct Layout {
   /// corridor of `link_min`..`link_max` tiles through a random side, or merged into it: the
   /// dataset's corridors are mostly straight and short, which keeps its start-goal paths close to
   /// straight lines (geodesic / Euclidean ~ 1.1-1.4).
-  bool attach_room(Rng& rng, const LevelParams& lv) {
+  bool attach_room(std::mt19937_64& rng, const LevelParams& lv) {
     const int c = p.corridor;
     for (int attempt = 0; attempt < 300; ++attempt) {
-      const bool chain = rng.chance(lv.chain_probability);
+      const bool chain = bernoulli(rng, lv.chain_probability);
       const auto from_index =
           chain ? rooms.size() - 1
-                : static_cast<std::size_t>(rng.range(0, static_cast<int>(rooms.size()) - 1));
+                : static_cast<std::size_t>(uniform_int(rng, 0, static_cast<int>(rooms.size()) - 1));
       const Rect from = rooms[from_index];
-      const int side = (chain && last_side >= 0 && rng.chance(lv.straight_probability))
+      const int side = (chain && last_side >= 0 && bernoulli(rng, lv.straight_probability))
                            ? last_side
-                           : rng.range(0, 3);
-      const int len = rng.chance(lv.merge_probability) ? -rng.range(0, lv.room_min / 2)
-                                                       : rng.range(lv.link_min, lv.link_max);
+                           : uniform_int(rng, 0, 3);
+      const int len = bernoulli(rng, lv.merge_probability)
+                          ? -uniform_int(rng, 0, lv.room_min / 2)
+                          : uniform_int(rng, lv.link_min, lv.link_max);
       Rect r;
-      r.w = rng.range(lv.room_min, lv.room_max);
-      r.h = rng.range(lv.room_min, lv.room_max);
+      r.w = uniform_int(rng, lv.room_min, lv.room_max);
+      r.h = uniform_int(rng, lv.room_min, lv.room_max);
       Rect corridor;
       if (side < 2) {  // east / west: the rooms overlap in y by at least a corridor width
-        r.y = from.y + rng.range(c - r.h, from.h - c);
+        r.y = from.y + uniform_int(rng, c - r.h, from.h - c);
         const int lo = std::max(from.y, r.y), hi = std::min(from.y + from.h, r.y + r.h) - c;
-        const int cy = lo + rng.range(0, hi - lo);
+        const int cy = lo + uniform_int(rng, 0, hi - lo);
         if (side == 0) {
           r.x = from.x + from.w + len;
           corridor = {from.x + from.w, cy, len, c};
@@ -217,9 +215,9 @@ struct Layout {
           corridor = {from.x - len, cy, len, c};
         }
       } else {  // north / south
-        r.x = from.x + rng.range(c - r.w, from.w - c);
+        r.x = from.x + uniform_int(rng, c - r.w, from.w - c);
         const int lo = std::max(from.x, r.x), hi = std::min(from.x + from.w, r.x + r.w) - c;
-        const int cx = lo + rng.range(0, hi - lo);
+        const int cx = lo + uniform_int(rng, 0, hi - lo);
         if (side == 2) {
           r.y = from.y + from.h + len;
           corridor = {cx, from.y + from.h, c, len};
@@ -245,16 +243,16 @@ struct Layout {
   }
 
   /// A point (lower-left tile of a corridor-wide square) inside room r.
-  std::pair<int, int> anchor(Rng& rng, const Rect& r) const {
+  std::pair<int, int> anchor(std::mt19937_64& rng, const Rect& r) const {
     return {r.x + even_offset(rng, r.w - p.corridor), r.y + even_offset(rng, r.h - p.corridor)};
   }
 
   /// An L-shaped corridor between two rooms, bending at a random end.
-  void connect(Rng& rng, const Rect& a, const Rect& b) {
+  void connect(std::mt19937_64& rng, const Rect& a, const Rect& b) {
     const auto [ax, ay] = anchor(rng, a);
     const auto [bx, by] = anchor(rng, b);
     const int c = p.corridor;
-    if (rng.chance(0.5)) {
+    if (bernoulli(rng, 0.5)) {
       map.carve({std::min(ax, bx), ay, std::abs(ax - bx) + c, c});
       map.carve({bx, std::min(ay, by), c, std::abs(ay - by) + c});
     } else {
@@ -265,10 +263,10 @@ struct Layout {
 
   /// A straight blind corridor leaving room r through a random side, kept one tile away from
   /// other free space so that it stays a dead end.
-  void add_stub(Rng& rng, const Rect& r, const LevelParams& lv) {
+  void add_stub(std::mt19937_64& rng, const Rect& r, const LevelParams& lv) {
     const int c = p.corridor;
-    const int len = rng.range(lv.stub_min, lv.stub_max);
-    const int first = rng.range(0, 3);
+    const int len = uniform_int(rng, lv.stub_min, lv.stub_max);
+    const int first = uniform_int(rng, 0, 3);
     for (int k = 0; k < 4; ++k) {
       Rect s, clear;
       switch ((first + k) % 4) {
@@ -347,7 +345,7 @@ Point2 tile_centre(const GeneratorParams& p, int tx, int ty) {
 
 /// A uniformly drawn free tile whose block is free.
 Result<Point2> pick_start(const GeneratorParams& p, const TileMap& map, const OccupancyGrid& g,
-                          Rng& rng) {
+                          std::mt19937_64& rng) {
   std::vector<std::pair<int, int>> candidates;
   for (int ty = 0; ty < map.height(); ++ty)
     for (int tx = 0; tx < map.width(); ++tx)
@@ -355,8 +353,8 @@ Result<Point2> pick_start(const GeneratorParams& p, const TileMap& map, const Oc
         candidates.emplace_back(tx, ty);
   if (candidates.empty())
     return make_error(Errc::internal, "generator: no free tile can hold the start block");
-  const auto [tx, ty] =
-      candidates[static_cast<std::size_t>(rng.range(0, static_cast<int>(candidates.size()) - 1))];
+  const auto [tx, ty] = candidates[static_cast<std::size_t>(
+      uniform_int(rng, 0, static_cast<int>(candidates.size()) - 1))];
   return tile_centre(p, tx, ty);
 }
 
@@ -366,7 +364,7 @@ Result<Point2> place_goal(const GeneratorParams& p, const OccupancyGrid& g, Poin
                           std::uint64_t seed) {
   constexpr int tries = 64;
   for (int k = 0; k < tries; ++k) {
-    auto goal = sample_goal(g, start, mix_seed(seed ^ goal_salt) + static_cast<std::uint64_t>(k),
+    auto goal = sample_goal(g, start, derive_seed(seed ^ goal_salt) + static_cast<std::uint64_t>(k),
                             p.goal_fraction, 0.0);
     if (!goal) return std::move(goal).error().with_context("generator: goal");
     const Point2 q = snap_to_corner(g, *goal);
@@ -450,15 +448,15 @@ Result<Scenario> generate_dungeon(Difficulty difficulty, std::uint64_t seed,
                                   const GeneratorParams& p) {
   if (auto v = p.validate(); !v) return std::move(v).error();
   const LevelParams& lv = p.level(difficulty);
-  Rng rng(seed ^ level_salt(difficulty));
+  std::mt19937_64 rng(derive_seed(seed ^ level_salt(difficulty)));
   Layout layout(p);
-  const double target = lv.free_target + (2.0 * rng.unit() - 1.0) * lv.free_spread;
+  const double target = lv.free_target + (2.0 * uniform01(rng) - 1.0) * lv.free_spread;
   if (!layout.add_room(rng, lv))
     return make_error(Errc::internal, "generator: the first room does not fit");
   // Rooms grow the dungeon as a tree (each joined to its nearest room); extra corridors to the
   // second-nearest room close loops, blind corridors add dead ends that are not rooms.
   while (layout.free_fraction() < target) {
-    if (rng.chance(lv.scatter_probability)) {
+    if (bernoulli(rng, lv.scatter_probability)) {
       if (!layout.add_room(rng, lv)) break;  // no room fits any more: the map is full
       const std::size_t n = layout.rooms.size();
       layout.connect(rng, layout.rooms[n - 1], layout.rooms[n - 2]);
@@ -468,18 +466,18 @@ Result<Scenario> generate_dungeon(Difficulty difficulty, std::uint64_t seed,
       break;
     }
     const Rect r = layout.rooms.back();
-    if (rng.chance(lv.loop_probability))
+    if (bernoulli(rng, lv.loop_probability))
       layout.close_loop(rng, layout.rooms.size() - 1, lv.loop_choices);
-    if (rng.chance(lv.stub_probability)) layout.add_stub(rng, r, lv);
+    if (bernoulli(rng, lv.stub_probability)) layout.add_stub(rng, r, lv);
   }
   const std::size_t placed = layout.rooms.size();
   layout.links.resize(placed);
-  if (placed >= 3 && rng.chance(lv.ring_probability)) {
+  if (placed >= 3 && bernoulli(rng, lv.ring_probability)) {
     layout.connect(rng, layout.rooms[placed - 1], layout.rooms[0]);
     layout.link(placed - 1, 0);
   }
   for (std::size_t i = 0; i < placed && placed >= 3; ++i)
-    if (layout.openings(i) == 1 && rng.chance(lv.leaf_link_probability))
+    if (layout.openings(i) == 1 && bernoulli(rng, lv.leaf_link_probability))
       layout.close_loop(rng, i, lv.loop_choices);
   Scenario s;
   s.map_id = "generated:" + std::string(to_string(difficulty)) + ":" + std::to_string(seed);
@@ -498,7 +496,7 @@ Result<Scenario> generate_tunnel(std::uint64_t seed, const GeneratorParams& p, i
   if (goal_count < 1 || goal_count > 16)
     return make_error(Errc::invalid_input, "generate_tunnel: goal_count " +
                                                std::to_string(goal_count) + " not in [1, 16]");
-  Rng rng(seed ^ tunnel_salt);
+  std::mt19937_64 rng(derive_seed(seed ^ tunnel_salt));
   Layout layout(p);
   const int c = p.corridor;
   // A snake from the left to the right edge: horizontal runs joined by vertical runs, each on
@@ -507,15 +505,15 @@ Result<Scenario> generate_tunnel(std::uint64_t seed, const GeneratorParams& p, i
   int y = layout.lo_y + even_offset(rng, layout.hi_y - layout.lo_y - c);
   const int start_x = x, start_y = y;
   while (x < layout.hi_x - c) {
-    const int run = std::min(2 * rng.range(2, 4), layout.hi_x - c - x);
+    const int run = std::min(2 * uniform_int(rng, 2, 4), layout.hi_x - c - x);
     layout.map.carve({x, y, run + c, c});
     x += run;
     const int span = layout.hi_y - layout.lo_y - c;
     const int ny = layout.lo_y + even_offset(rng, span);
     layout.map.carve({x, std::min(y, ny), c, std::abs(ny - y) + c});
-    if (rng.chance(0.35)) {
-      const int w = rng.range(3, 5), h = rng.range(3, 5);
-      const Rect room{x - w / 2, ny + (rng.chance(0.5) ? c : -h), w, h};
+    if (bernoulli(rng, 0.35)) {
+      const int w = uniform_int(rng, 3, 5), h = uniform_int(rng, 3, 5);
+      const Rect room{x - w / 2, ny + (bernoulli(rng, 0.5) ? c : -h), w, h};
       if (room.x >= layout.lo_x && room.y >= layout.lo_y && room.x + w <= layout.hi_x &&
           room.y + h <= layout.hi_y)
         layout.map.carve(room);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/roadmap/frontiers.hpp"
 #include "pegnav/roadmap/geometry.hpp"
 
@@ -253,11 +254,9 @@ void RoadmapBuilder::sample_nodes(const OccupancyGrid& belief,
       sample_carry_ + p_.node_density * static_cast<double>(newly_free.size()) * res * res;
   const auto n = static_cast<std::size_t>(std::floor(want));
   sample_carry_ = want - static_cast<double>(n);
-  std::uniform_int_distribution<std::size_t> pick(0, newly_free.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const CellIndex c = newly_free[pick(rng_)];
-    const double ux = unit(rng_), uy = unit(rng_);
+    const CellIndex c = newly_free[uniform_index(rng_, newly_free.size())];
+    const double ux = uniform01(rng_), uy = uniform01(rng_);
     ++stats_.candidates;
     if (belief.at(c) != Cell::free) continue;
     const Point2 p{belief.origin().x + (c.x + ux) * res, belief.origin().y + (c.y + uy) * res};

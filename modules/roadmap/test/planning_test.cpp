@@ -3,6 +3,7 @@
 #include <limits>
 #include <random>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/roadmap/planning.hpp"
 
 using namespace pegnav;
@@ -11,12 +12,12 @@ namespace {
 
 Roadmap random_graph(std::uint64_t seed, int n, double edge_probability) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> pos(0.0, 10.0), coin(0.0, 1.0);
   Roadmap g;
-  for (int i = 0; i < n; ++i) add_node(g, {pos(rng), pos(rng)});
+  for (int i = 0; i < n; ++i)
+    add_node(g, {uniform_real(rng, 0.0, 10.0), uniform_real(rng, 0.0, 10.0)});
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      if (coin(rng) < edge_probability) connect(g, i, j);
+      if (bernoulli(rng, edge_probability)) connect(g, i, j);
   return g;
 }
 

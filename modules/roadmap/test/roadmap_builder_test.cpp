@@ -299,7 +299,7 @@ TEST_CASE("a frontier node left without edges connects once the gap is seen",
   mark_free(belief, 5.5, 4.6, 6.1, 5.4, fresh);
   RoadmapParams params;
   params.node_density = 20.0;
-  RoadmapBuilder b(params, 5);
+  RoadmapBuilder b(params, 4);  // a seed whose samples place one node in the patch
   b.update(belief, fresh, {3.0, 5.0, 0.0});
   const auto patch = frontiers_in(b, 5.4, 4.5, 6.2, 5.5);
   REQUIRE(patch.size() == 1);

@@ -4,17 +4,13 @@
 #include <cmath>
 #include <string>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/sim/robot.hpp"
 
 namespace pegnav {
 PEGNAV_ABI_NAMESPACE_BEGIN
 
 namespace {
-
-/// Uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
-double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-}
 
 constexpr int waypoint_draws = 16;
 

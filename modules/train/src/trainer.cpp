@@ -19,8 +19,9 @@
 
 #include "learned/learned_policy.hpp"
 #include "learned/planner_inputs.hpp"
-#include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/config/config.hpp"
+#include "pegnav/core/random.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
@@ -84,7 +85,7 @@ class LearnerPolicy {
     return a;
   }
   void reset(std::uint64_t seed) {
-    rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL);
+    rng_.seed(derive_seed(seed));
     if (planner_) planner_->reset();
   }
 
@@ -236,13 +237,6 @@ Result<std::vector<Rollout>> run_parallel(std::vector<Worker>& workers, const Sa
   std::vector<Rollout> res;
   for (auto& o : out) res.push_back(std::move(*o));
   return res;
-}
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9e3779b97f4a7c15ULL + b + 0x632be59bd9b4e019ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
 }
 
 class Bar {
@@ -552,7 +546,7 @@ class Training {
       if (!loaded) return std::move(loaded).error();
       replay_ = std::move(*loaded);
     }
-    rng_.seed(mix(o_.seed, static_cast<std::uint64_t>(prog_.episodes)));
+    rng_.seed(derive_seed(o_.seed, static_cast<std::uint64_t>(prog_.episodes)));
     curves_.open(o_.out / run_files::curves_csv, std::ios::app);
     evals_.open(o_.out / run_files::eval_csv, std::ios::app);
     t0_ = Clock::now();
@@ -595,7 +589,8 @@ class Training {
     std::vector<Task> batch;
     const auto k = std::min<std::int64_t>(tp_.threads, tp_.episodes - prog_.episodes);
     for (std::int64_t i = 0; i < k; ++i) {
-      const std::uint64_t seed = mix(o_.seed, static_cast<std::uint64_t>(prog_.episodes + i));
+      const std::uint64_t seed =
+          derive_seed(o_.seed, static_cast<std::uint64_t>(prog_.episodes + i));
       if (!tasks_.train.empty()) {
         Task t = tasks_.train[seed % tasks_.train.size()];
         t.seed = seed;

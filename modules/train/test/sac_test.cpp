@@ -3,6 +3,7 @@
 // list) and a two-step chain where only bootstrapping through the critics finds the optimum.
 #include <random>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/train/sac.hpp"
 
@@ -58,9 +59,9 @@ TEST_CASE("SAC learns a contextual bandit over frontier features", "[train][sac]
   p.initial_alpha = 0.02;
   SacAgent agent(tiny(), p, 1);
   std::mt19937_64 rng(2);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  auto u = [&] { return static_cast<float>(uniform_real(rng, -1.0, 1.0)); };
   ReplayBuffer replay(4096);
-  auto sample_state = [&] { return star({u(rng), u(rng), u(rng)}); };
+  auto sample_state = [&] { return star({u(), u(), u()}); };
   auto best_of = [](const PolicyInput& s) {
     std::size_t b = 0;
     for (std::size_t i = 1; i < 3; ++i)
@@ -127,8 +128,8 @@ TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not t
   // from the first teacher and the largest from the second, with either form of the loss:
   // the choice comes from the teacher.
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  auto sample_state = [&] { return star({u(rng), u(rng), u(rng)}); };
+  auto u = [&] { return static_cast<float>(uniform_real(rng, -1.0, 1.0)); };
+  auto sample_state = [&] { return star({u(), u(), u()}); };
   auto cheapest = [](const PolicyInput& s, float sign) {
     std::size_t b = 0;
     for (std::size_t i = 1; i < 3; ++i)

@@ -5,6 +5,8 @@
 #include <random>
 #include <string>
 
+#include "pegnav/core/random.hpp"
+
 namespace pegnav {
 
 namespace {
@@ -371,13 +373,8 @@ Result<Point2> sample_goal(const OccupancyGrid& grid, Point2 start, std::uint64_
     return make_error(Errc::unreachable,
                       "no goal can be sampled: no free cell is reachable from the start (" +
                           std::to_string(start.x) + ", " + std::to_string(start.y) + ")");
-  // Unbiased index by rejection: [0, 2^64) minus the partial last block of n values.
   std::mt19937_64 rng(seed);
-  const std::uint64_t n = candidates.size();
-  const std::uint64_t reject_below = (0 - n) % n;  // 2^64 mod n
-  std::uint64_t r = rng();
-  while (r < reject_below) r = rng();
-  const std::size_t pick = candidates[static_cast<std::size_t>(r % n)];
+  const std::size_t pick = candidates[uniform_index(rng, candidates.size())];
   const int w = grid.width();
   return grid.center({static_cast<int>(pick % static_cast<std::size_t>(w)),
                       static_cast<int>(pick / static_cast<std::size_t>(w))});

@@ -10,6 +10,7 @@
 
 #include "learned/network.hpp"
 #include "learned/planner_inputs.hpp"
+#include "pegnav/core/random.hpp"
 
 namespace pegnav::policies {
 
@@ -72,8 +73,7 @@ LearnedPolicy::~LearnedPolicy() = default;
 
 std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt19937_64& rng) {
   if (greedy) return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
-  std::discrete_distribution<std::size_t> pick(p.begin(), p.end());
-  return pick(rng);
+  return weighted_index(rng, p);
 }
 
 std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const {

@@ -4,8 +4,8 @@
 /// tile lattice, with loops and blind corridors, a start block and a goal placed by the 60 %
 /// geodesic rule.
 ///
-/// Determinism: one std::mt19937_64 per map with our own uniform mappings, so the same
-/// (difficulty, seed, params) gives the same bytes with every standard library.
+/// Determinism: one std::mt19937_64 per map with the mappings of pegnav/core/random.hpp, so the
+/// same (difficulty, seed, params) gives the same bytes with every standard library.
 
 #include <cstdint>
 #include <string_view>

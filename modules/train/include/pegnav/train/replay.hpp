@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/core/result.hpp"
 #include "pegnav/train/sac.hpp"
 
@@ -28,9 +29,8 @@ class ReplayBuffer {
 
   /// `n` transitions drawn uniformly with replacement (the buffer must not be empty).
   std::vector<const Transition*> sample(std::size_t n, std::mt19937_64& rng) const {
-    std::uniform_int_distribution<std::size_t> pick(0, data_.size() - 1);
     std::vector<const Transition*> out(n);
-    for (auto& t : out) t = &data_[pick(rng)];
+    for (auto& t : out) t = &data_[uniform_index(rng, data_.size())];
     return out;
   }
 

@@ -45,8 +45,8 @@ std::optional<double> shortest_path_length(const OccupancyGrid& grid, Point2 a, 
 std::vector<Point2> shortest_path(const OccupancyGrid& grid, Point2 a, Point2 b,
                                   double clearance = 0.0);
 
-/// Goal for maps without a target: uniform (seeded, std::mt19937_64 + your own uniform mapping
-/// so results are identical on every standard library) among free cells reachable from
+/// Goal for maps without a target: uniform (seeded std::mt19937_64 + `uniform_index` of
+/// pegnav/core/random.hpp, identical on every standard library) among free cells reachable from
 /// `start` whose geodesic distance is >= fraction * (largest such distance). Error
 /// `unreachable` if nothing qualifies. The start's own cell never qualifies; the goal is the
 /// chosen cell's centre. `fraction` outside [0, 1] -> invalid_input.
