@@ -9,11 +9,12 @@ target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic torch PRIVATE ${CMAKE_DL_LIBS})
 pegnav_warnings(pegnav_learned)
 
-# Two halves (core/plugin_backend.hpp): the registered plugin has no LibTorch, so commands that
-# never create the learned policy do not load it; the backend is loaded on first use.
-pegnav_add_plugin(SOURCES plugin.cpp DEPS pegnav_learned BACKEND)
+# Two halves (core/plugin_backend.hpp): the registered plugin (plugin_registered.cpp) has no
+# LibTorch, so commands that never create the learned policy do not load it; the backend
+# (plugin_backend.cpp) is loaded on first use.
+pegnav_add_plugin(SOURCES plugin_backend.cpp DEPS pegnav_learned BACKEND)
 set(_backend ${PEGNAV_LAST_PLUGIN})
-pegnav_add_plugin(SOURCES plugin_entry.cpp)
+pegnav_add_plugin(SOURCES plugin_registered.cpp)
 target_include_directories(${PEGNAV_LAST_PLUGIN} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(${PEGNAV_LAST_PLUGIN} ${_backend})
 

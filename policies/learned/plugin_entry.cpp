@@ -1,7 +1,0 @@
-// The registered half of the learned plugin: entry, parameters and capabilities, without
-// LibTorch. plugin.cpp (the backend, lib/pegnav/backends/pegnav_learned.so) is loaded when the
-// first instance is created.
-#include "learned/learned_policy.hpp"
-#include "pegnav/core/plugin_backend.hpp"
-
-PEGNAV_PLUGIN_WITH_BACKEND(pegnav::policies::LearnedPolicy);
