@@ -18,6 +18,10 @@ endif()
 include(vendor.cmake)
 include(cmake/pegnav.cmake)
 
+# Fixtures that the tests and benchmarks of several modules share (headers only).
+add_library(pegnav_test_support INTERFACE)
+target_include_directories(pegnav_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
+
 if(PEGNAV_BUILD_TESTS)
   enable_testing()
   include(Catch)
@@ -28,7 +32,7 @@ if(PEGNAV_BUILD_TESTS)
 endif()
 
 # Modules, in dependency order (see README: module graph).
-foreach(_m core world sim mapgen roadmap viz config plugin nav train cli)
+foreach(_m core world geodesic sim mapgen roadmap viz config plugin nav train cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/${_m}/CMakeLists.txt)
     add_subdirectory(modules/${_m})
   endif()
