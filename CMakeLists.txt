@@ -47,7 +47,7 @@ endif()
 
 # Everything that loads plugins at run time depends on all of them being built.
 get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
-foreach(_t pegnav plugin_tests nav_tests pegnav_bench)
+foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop)
   if(TARGET ${_t})
     add_dependencies(${_t} ${_plugins})
   endif()

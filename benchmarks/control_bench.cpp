@@ -1,4 +1,4 @@
-// Control plugins: one roadmap_astar / waypoint compute() on a 200 x 200 local window, and
+// Control plugins: one carrot_dwa / waypoint compute() on a 200 x 200 local window, and
 // one select() of each classical frontier policy on a dungeon-sized decision (640 x 480
 // belief at 0.2 m, 50 frontiers, ~400-vertex roadmap). Inputs are built in code.
 #include <benchmark/benchmark.h>
@@ -10,7 +10,7 @@
 
 #include "optimistic/optimistic.hpp"
 #include "oracle/oracle.hpp"
-#include "roadmap_astar/roadmap_astar.hpp"
+#include "carrot_dwa/carrot_dwa.hpp"
 #include "utility/utility.hpp"
 #include "waypoint/waypoint.hpp"
 
@@ -44,19 +44,19 @@ struct LocalScene {
   }
 };
 
-void BM_RoadmapAstarCompute(benchmark::State& state) {
+void BM_CarrotDwaCompute(benchmark::State& state) {
   LocalScene s;
-  control::RoadmapAstar::Params p;
+  control::CarrotDwa::Params p;
   p.replan_steps = 0;
   p.stuck_window = 100000;  // measure the DWA, never a (cheaper) recovery step
-  control::RoadmapAstar c(p);
+  control::CarrotDwa c(p);
   if (!c.set_path(s.path)) state.SkipWithError("set_path failed");
   for (auto _ : state) {
     auto out = c.compute(s.in);
     benchmark::DoNotOptimize(out);
   }
 }
-BENCHMARK(BM_RoadmapAstarCompute)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CarrotDwaCompute)->Unit(benchmark::kMicrosecond);
 
 void BM_WaypointCompute(benchmark::State& state) {
   LocalScene s;

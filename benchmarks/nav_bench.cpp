@@ -3,11 +3,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <limits>
 #include <random>
 
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/nav/navigator.hpp"
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/world/geodesic.hpp"
@@ -25,14 +27,15 @@ const Registry& registry() {
   return reg;
 }
 
-Result<Pipeline> make_pipeline(const std::string& policy, const std::string& fidelity) {
+Result<Pipeline> make_pipeline(const std::string& policy, const std::string& fidelity,
+                               const std::vector<std::string>& overrides = {}) {
   auto cfg = parse_navigator_config(
       "navigator:\n  fidelity: " + fidelity +
           "\n  map_source: {plugin: dungeon_generator, difficulty: complex}\n"
           "  graph_extractor: {plugin: path_extended}\n"
           "  frontier_policy: {plugin: " + policy + "}\n  motion_controller: {plugin: " +
-          (fidelity == "waypoint" ? "waypoint" : "roadmap_astar") + "}\n",
-      policy + ".yaml");
+          (fidelity == "waypoint" ? "waypoint" : "carrot_dwa") + "}\n",
+      policy + ".yaml", overrides);
   if (!cfg) return std::move(cfg).error();
   return compose(*cfg, registry());
 }
@@ -99,6 +102,87 @@ void BM_decision_step(benchmark::State& st, const std::string& policy) {
   st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(m.builder.graph()));
 }
 
+/// Navigator::step with a decision in every call (a bumper event forces one), a 720-ray scan,
+/// mid-episode on a generated complex map: the robot was driven along the ground-truth shortest
+/// path (scanning every control period) until the roadmap had `range(0)` nodes; 10k nodes come
+/// from a denser roadmap (node_density 12, min_spacing 0.28) on the same kind of map. The robot
+/// then stands still, so the roadmap update sees no new free cells (its cost while exploring is
+/// in BM_roadmap_update). Counters: mean microseconds per part of the step.
+void BM_navigator_step(benchmark::State& st, const std::string& policy) {
+  const auto target = static_cast<std::size_t>(st.range(0));
+  std::vector<std::string> set;
+  if (target > 2000) set = {"roadmap.node_density=12", "roadmap.min_spacing=0.28"};
+  auto p = make_pipeline(policy, "kinematic", set);
+  if (!p) {
+    st.SkipWithError(p.error().message.c_str());
+    return;
+  }
+  const Scenario s = generate_dungeon(Difficulty::complex, 3).value();
+  Navigator nav(*p, NavigatorOptions{&s});
+  if (!nav.reset(s.start, s.goals, extent_of(s.ground_truth), 3)) {
+    st.SkipWithError("reset failed");
+    return;
+  }
+  Lidar lidar;
+  std::mt19937_64 rng{1};
+  Scan scan;
+  std::vector<float> ranges;
+  auto observe = [&](Pose2 pose, bool bump) {
+    lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
+    ranges.resize(scan.ranges.size());
+    for (std::size_t i = 0; i < ranges.size(); ++i)
+      ranges[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
+    Observation o;
+    o.pose = pose;
+    o.scan.ranges = ranges;
+    o.scan.angle_min = -M_PI;
+    o.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
+    o.scan.range_max = 16.0;
+    o.bumped = bump;
+    return nav.step(o);
+  };
+  // Drive along the shortest path (and back, for more roadmap) until the roadmap is big enough.
+  auto path = shortest_path(s.ground_truth, s.start.position(), s.goals[0], 0.25);
+  std::vector<Point2> route = path;
+  route.insert(route.end(), path.rbegin(), path.rend());
+  Pose2 pose = s.start;
+  for (std::size_t i = 0; i < route.size() && boost::num_vertices(nav.roadmap()) < target; ++i) {
+    if (distance(route[i], s.goals[0]) < 2.0) continue;  // never finish the task
+    if (distance(route[i], pose.position()) < 0.5) continue;  // a scan every 0.5 m
+    pose = Pose2{route[i].x, route[i].y, 0.0};
+    if (auto c = observe(pose, false); !c || c->state != NavigationState::driving) {
+      st.SkipWithError("the navigation ended while building the roadmap");
+      return;
+    }
+  }
+  StepTiming sum;
+  std::size_t nodes = 0;
+  for (auto _ : st) {
+    auto c = observe(pose, true);
+    if (!c || c->state != NavigationState::driving) {
+      st.SkipWithError("the navigation ended");
+      return;
+    }
+    const StepTiming& t = nav.last_timing();
+    sum.sensing += t.sensing;
+    sum.roadmap += t.roadmap;
+    sum.extraction += t.extraction;
+    sum.policy += t.policy;
+    sum.planning += t.planning;
+    sum.control += t.control;
+    nodes = nav.policy_graph().node_count();
+  }
+  const auto n = static_cast<double>(st.iterations());
+  st.counters["sensing_us"] = sum.sensing / n;
+  st.counters["roadmap_us"] = sum.roadmap / n;
+  st.counters["extraction_us"] = sum.extraction / n;
+  st.counters["policy_us"] = sum.policy / n;
+  st.counters["planning_us"] = sum.planning / n;
+  st.counters["control_us"] = sum.control / n;
+  st.counters["policy_nodes"] = static_cast<double>(nodes);
+  st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(nav.roadmap()));
+}
+
 void BM_eval_throughput(benchmark::State& st, const std::string& fidelity) {
   auto p = make_pipeline("nearest_to_goal", fidelity);
   if (!p) {
@@ -132,6 +216,14 @@ BENCHMARK_CAPTURE(BM_decision_step, utility, std::string("utility"))->Unit(bench
 BENCHMARK_CAPTURE(BM_decision_step, optimistic, std::string("optimistic"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_decision_step, oracle, std::string("oracle"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"))
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"))
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, random, std::string("random"))
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"))
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 // 50 complex episodes, one thread, run once (minutes of work: filter it in on purpose).
 BENCHMARK_CAPTURE(BM_eval_throughput, waypoint, std::string("waypoint"))
     ->Arg(50)

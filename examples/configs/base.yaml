@@ -6,4 +6,4 @@ navigator:
   fidelity: kinematic
   map_source:        {plugin: dungeon_generator, difficulty: complex}
   graph_extractor:   {plugin: path_extended}
-  motion_controller: {plugin: roadmap_astar, replan_steps: 10}
+  motion_controller: {plugin: carrot_dwa, replan_steps: 10}

@@ -1,15 +1,15 @@
 # Tests and benchmark wiring of the control plugins: the two motion controllers
 # (plugins/motion_controller/) and the classical frontier policies utility, optimistic and
-# oracle (policies/<name>/). Included once, from roadmap_astar/CMakeLists.txt; targets named
+# oracle (policies/<name>/). Included once, from carrot_dwa/CMakeLists.txt; targets named
 # here that are defined later (the policies) resolve at generate time.
 
 pegnav_add_tests(control_tests
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test/roadmap_astar_test.cpp
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test/carrot_dwa_test.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test/waypoint_test.cpp
           ${PROJECT_SOURCE_DIR}/policies/utility/test/utility_test.cpp
           ${PROJECT_SOURCE_DIR}/policies/optimistic/test/optimistic_test.cpp
           ${PROJECT_SOURCE_DIR}/policies/oracle/test/oracle_test.cpp
-  DEPS pegnav_controller_roadmap_astar pegnav_controller_waypoint pegnav_policy_utility
+  DEPS pegnav_controller_carrot_dwa pegnav_controller_waypoint pegnav_policy_utility
        pegnav_policy_nearest_to_goal
        pegnav_policy_optimistic pegnav_policy_oracle pegnav::sim pegnav::world)
 
@@ -17,7 +17,7 @@ pegnav_add_tests(control_tests
 # plugins, so the link is deferred to the end of the top-level CMakeLists.
 function(pegnav_control_link_bench)
   if(TARGET pegnav_bench)
-    target_link_libraries(pegnav_bench PRIVATE pegnav_controller_roadmap_astar
+    target_link_libraries(pegnav_bench PRIVATE pegnav_controller_carrot_dwa
       pegnav_controller_waypoint pegnav_policy_utility pegnav_policy_optimistic
       pegnav_policy_oracle pegnav::sim pegnav::world)
   endif()

@@ -19,16 +19,12 @@ class Optimistic {
  public:
   using concept_tag = frontier_policy_tag;
   static constexpr std::uint64_t capabilities =
-      capability::needs_belief_map | capability::deterministic;
+      capability::needs_belief_map | capability::needs_full_roadmap | capability::deterministic;
 
   struct Params {
-    double clearance = 0.25;
     double unknown_weight = 0.0;
     static auto fields() {
-      return std::tuple{param("clearance", &Params::clearance,
-                              "obstacle inflation of the geodesic, the robot radius (m)")
-                            .in(0.0, 5.0),
-                        param("unknown_weight", &Params::unknown_weight,
+      return std::tuple{param("unknown_weight", &Params::unknown_weight,
                               "extra cost per metre of the route through unknown cells "
                               "(0: the free-space assumption)")
                             .in(0.0, 10.0)};
@@ -43,10 +39,11 @@ class Optimistic {
       return make_error(Errc::invalid_input,
                         "optimistic: the navigation state has no belief map "
                         "(the policy needs capability needs_belief_map)");
-    const DistanceField& field = cache_.get(*ctx.state->belief, ctx.state->goal, p_.clearance,
-                                            /*unknown_as_free=*/true);
+    const double radius = ctx.state->robot_radius;
+    const DistanceField& field =
+        cache_.get(*ctx.state->belief, ctx.state->goal, radius, /*unknown_as_free=*/true);
     return select_by_geodesic(in, *ctx.state, field, cache_.grid(),
-                              field_search_radius(p_.clearance, cache_.grid()),
+                              field_search_radius(radius, cache_.grid()),
                               p_.unknown_weight, ctx.state->belief);
   }
   void reset(std::uint64_t) { cache_.clear(); }

@@ -15,18 +15,13 @@ namespace pegnav::policies {
 class Oracle {
  public:
   using concept_tag = frontier_policy_tag;
-  static constexpr std::uint64_t capabilities = capability::privileged | capability::deterministic;
+  static constexpr std::uint64_t capabilities =
+      capability::privileged | capability::needs_full_roadmap | capability::deterministic;
 
-  struct Params {
-    double clearance = 0.25;
-    static auto fields() {
-      return std::tuple{param("clearance", &Params::clearance,
-                              "obstacle inflation of the geodesic, the robot radius (m)")
-                            .in(0.0, 5.0)};
-    }
-  };
+  /// The geodesic's obstacle inflation is the navigator's robot radius.
+  using Params = NoParams;
 
-  explicit Oracle(const Params& p) : p_(p) {}
+  explicit Oracle(const Params&) {}
 
   Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
     if (!ctx.state) return make_error(Errc::internal, "oracle: no navigation state");
@@ -40,16 +35,15 @@ class Oracle {
       return make_error(Errc::invalid_input, "oracle: the ground-truth grid is empty");
     // The truth has no unknown cells worth keeping: unknown is not traversable there.
     const DistanceField& field =
-        cache_.get(truth, ctx.state->goal, p_.clearance, /*unknown_as_free=*/false);
+        cache_.get(truth, ctx.state->goal, ctx.state->robot_radius, /*unknown_as_free=*/false);
     return select_by_geodesic(in, *ctx.state, field, cache_.grid(),
-                              field_search_radius(p_.clearance, truth));
+                              field_search_radius(ctx.state->robot_radius, truth));
   }
   void reset(std::uint64_t) { cache_.clear(); }
 
   const GoalFieldCache& cache() const noexcept { return cache_; }
 
  private:
-  Params p_;
   GoalFieldCache cache_;
 };
 

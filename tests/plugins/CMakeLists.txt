@@ -3,6 +3,7 @@
 # arrive; the broken ones go to lib/pegnav/test_plugins, which nothing scans by default.
 add_subdirectory(test_room)
 add_subdirectory(test_star)
+add_subdirectory(test_centroid)
 add_subdirectory(test_straight)
 add_subdirectory(throwing_factory)
 add_subdirectory(orphan_backend)

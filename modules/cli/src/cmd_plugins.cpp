@@ -13,7 +13,7 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action) {
   auto params = std::make_shared<bool>(false);
   cmd->add_option("--kind", *kind, "only this kind")
       ->check(CLI::IsMember({"map_source", "graph_extractor", "frontier_policy",
-                             "motion_controller"}));
+                             "global_planner", "motion_controller"}));
   cmd->add_flag("--params", *params, "also list each plugin's parameters");
   cmd->callback([&common, &action, kind, params] {
     action = [&common, kind, params] {

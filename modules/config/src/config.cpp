@@ -191,9 +191,6 @@ Result<ParamBlock> to_block(const Node& n, const std::string& path, bool plugin_
   return b;
 }
 
-constexpr PluginKind kinds[] = {PluginKind::map_source, PluginKind::graph_extractor,
-                                PluginKind::frontier_policy, PluginKind::motion_controller};
-
 Result<NavigatorConfig> build(Node root, const std::string& label,
                               const std::vector<std::string>& overrides) {
   for (const auto& o : overrides)
@@ -223,7 +220,7 @@ Result<NavigatorConfig> build(Node root, const std::string& label,
       continue;
     }
     bool known = false;
-    for (auto kind : kinds) {
+    for (auto kind : all_kinds) {
       if (k != to_string(kind)) continue;
       known = true;
       auto b = to_block(v, "navigator." + k, true);
@@ -233,7 +230,8 @@ Result<NavigatorConfig> build(Node root, const std::string& label,
     if (!known)
       return bad(v.file, v.line,
                  "navigator." + k + ": unknown block (expected: roadmap, map_source, "
-                                    "graph_extractor, frontier_policy, motion_controller)");
+                                    "graph_extractor, frontier_policy, global_planner, "
+                                    "motion_controller)");
   }
   if (const Node* tr = root.find("training")) {
     auto b = to_block(*tr, "training", false);
@@ -253,7 +251,7 @@ Result<NavigatorConfig> build(Node root, const std::string& label,
     cfg.roadmap.file = nav->file;
     cfg.roadmap.line = nav->line;
   }
-  for (auto kind : kinds) {
+  for (auto kind : all_kinds) {
     auto& b = cfg.block(kind);
     if (b.path.empty()) {
       b.path = "navigator." + std::string(to_string(kind));
@@ -272,6 +270,7 @@ const ParamBlock& NavigatorConfig::block(PluginKind kind) const {
     case PluginKind::graph_extractor: return graph_extractor;
     case PluginKind::frontier_policy: return frontier_policy;
     case PluginKind::motion_controller: return motion_controller;
+    case PluginKind::global_planner: return global_planner;
   }
   return map_source;
 }
@@ -307,7 +306,7 @@ std::string to_yaml(const NavigatorConfig& cfg) {
     for (const auto& [k, v] : cfg.roadmap.values) out << YAML::Key << k << YAML::Value << v.text;
     out << YAML::EndMap;
   }
-  for (auto kind : kinds) {
+  for (auto kind : all_kinds) {
     const auto& b = cfg.block(kind);
     if (b.plugin.empty()) continue;
     out << YAML::Key << std::string(to_string(kind)) << YAML::Value << YAML::Flow

@@ -26,7 +26,7 @@ Result<Pipeline> compose_text(const std::string& text, std::vector<std::string> 
 
 }  // namespace
 
-TEST_CASE("a config composes into four plugin instances", "[nav][compose]") {
+TEST_CASE("a config composes into its plugin instances", "[nav][compose]") {
   auto p = compose_text(good);
   REQUIRE(p);
   CHECK(p->params.fidelity == "waypoint");
@@ -82,4 +82,38 @@ TEST_CASE("the map source may come from the command line", "[nav][compose]") {
   auto p = compose(*cfg, registry(), {.require_map_source = false});
   REQUIRE(p);
   CHECK_FALSE(p->map_source);
+}
+
+TEST_CASE("compose refuses every misfit the capabilities show, with the reason",
+          "[nav][compose]") {
+  auto refused = [](std::vector<std::string> set, std::vector<std::string> words) {
+    auto p = compose_text(good, set);
+    REQUIRE_FALSE(p);
+    CHECK(exit_code(p.error().code) == 2);
+    for (const auto& w : words) CHECK_THAT(p.error().message, Catch::Contains(w));
+  };
+  // controller <-> fidelity
+  refused({"fidelity=kinematic", "motion_controller.plugin=waypoint", "motion_controller.step=0.5"},
+          {"navigator.motion_controller: plugin ", "'waypoint' does not support fidelity "
+                                                      "'kinematic'"});
+  // moving obstacles <-> controller
+  refused({"motion_controller.plugin=waypoint", "motion_controller.step=0.5", "crowd_count=3"},
+          {"navigator.motion_controller", "does not avoid moving obstacles", "crowd_count is 3"});
+  // extractor <-> global planner
+  refused({"graph_extractor.plugin=test_centroid"},
+          {"navigator.graph_extractor: plugin", "'test_centroid'", "roadmap_lazy_astar",
+           "roadmap_actions"});
+  // a global planner that does not exist
+  refused({"global_planner.plugin=nope"}, {"unknown global_planner plugin 'nope'"});
+}
+
+TEST_CASE("the global planner defaults to roadmap_lazy_astar, a renamed plugin keeps its old name",
+          "[nav][compose]") {
+  auto p = compose_text(good);
+  REQUIRE(p);
+  CHECK(p->global_planner);
+  CHECK(p->global_planner_info.name == "roadmap_lazy_astar");
+  auto old = compose_text(good, {"fidelity=kinematic", "motion_controller.plugin=roadmap_astar"});
+  REQUIRE(old);
+  CHECK(old->motion_controller_info.name == "carrot_dwa");
 }

@@ -28,7 +28,7 @@ Pipeline pipeline(const std::string& policy, const std::string& fidelity,
                      "  graph_extractor: {plugin: path_extended}\n"
                      "  frontier_policy: {plugin: " + policy + "}\n"
                      "  motion_controller: {plugin: " +
-                     (fidelity == "waypoint" ? "waypoint" : "roadmap_astar") + "}\n";
+                     (fidelity == "waypoint" ? "waypoint" : "carrot_dwa") + "}\n";
   auto cfg = parse_navigator_config(text, policy + ".yaml", extra);
   REQUIRE(cfg);
   auto p = compose(*cfg, registry());

@@ -186,12 +186,13 @@ Result<Registry::Raw> Registry::create_raw(PluginKind kind, const ParamBlock& bl
 }
 
 Result<PluginKind> parse_kind(std::string_view text) {
-  for (auto k : {PluginKind::map_source, PluginKind::graph_extractor, PluginKind::frontier_policy,
-                 PluginKind::motion_controller})
+  std::string names;
+  for (auto k : all_kinds) {
     if (to_string(k) == text) return k;
+    names += (names.empty() ? "" : ", ") + std::string(to_string(k));
+  }
   return make_error(Errc::invalid_input,
-                    "unknown plugin kind '" + std::string(text) +
-                        "' (map_source, graph_extractor, frontier_policy, motion_controller)");
+                    "unknown plugin kind '" + std::string(text) + "' (" + names + ")");
 }
 
 }  // namespace pegnav

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/map_source.hpp"
 #include "pegnav/core/motion_controller.hpp"
@@ -71,8 +72,7 @@ TEST_CASE("every shared object in the plugin directory loads", "[conformance]") 
 }
 
 TEST_CASE("every kind has at least one plugin", "[conformance]") {
-  for (auto k : {PluginKind::map_source, PluginKind::graph_extractor, PluginKind::frontier_policy,
-                 PluginKind::motion_controller}) {
+  for (auto k : all_kinds) {
     INFO(to_string(k));
     CHECK_FALSE(registry().names(k).empty());
   }
@@ -106,6 +106,9 @@ TEST_CASE("every plugin constructs with default parameters and refuses unknown k
         break;
       case PluginKind::motion_controller:
         created = registry().create<MotionControllerInterface>(defaults(p)).ok();
+        break;
+      case PluginKind::global_planner:
+        created = registry().create<GlobalPlannerInterface>(defaults(p)).ok();
         break;
     }
     CHECK(created);
@@ -183,6 +186,63 @@ TEST_CASE("motion controllers follow a straight path", "[conformance]") {
     REQUIRE(out);
     CHECK(out->status != ControlStatus::stuck);
     if (info->capabilities & capability::waypoint_mode) CHECK(out->next_pose.has_value());
+  }
+}
+
+namespace {
+struct Editor final : RoadmapEditor {
+  Roadmap* g = nullptr;
+  bool remove_edge(RoadmapVertex a, RoadmapVertex b) noexcept override {
+    if (!boost::edge(a, b, *g).second) return false;
+    boost::remove_edge(a, b, *g);
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("global planners plan to an action node, filter, and recover", "[conformance]") {
+  for (const auto& name : registry().names(PluginKind::global_planner)) {
+    INFO(name);
+    World w;
+    Editor editor;
+    editor.g = &w.roadmap;
+    auto g = registry().create<GlobalPlannerInterface>(
+        defaults(*registry().find(PluginKind::global_planner, name)));
+    REQUIRE(g);
+    REQUIRE((*g)->reset());
+    const std::vector<Pose2> trajectory = {{7, 10, 0}, {8.5, 10, 0}, {10, 10, 0}};
+    PlanningContext ctx;
+    ctx.roadmap = &w.roadmap;
+    ctx.editor = &editor;
+    ctx.belief = &w.belief;
+    ctx.robot = w.state.robot;
+    ctx.robot_vertex = w.state.robot_vertex;
+    ctx.goal = {30, 30};  // outside the belief: never "seen"
+    ctx.trajectory = trajectory;
+    auto direct = (*g)->plan_to_goal(ctx);
+    REQUIRE(direct);
+    CHECK_FALSE(direct->has_value());
+    PolicyInput in;
+    in.positions = {{10, 10}, w.roadmap[w.frontiers[0]].position, w.roadmap[w.frontiers[3]].position};
+    in.vertices = {w.state.robot_vertex, w.frontiers[0], w.frontiers[3]};
+    in.features = FeatureMatrix::Zero(3, feature::count);
+    in.edges = {{0, 1}, {0, 2}};
+    in.robot_index = 0;
+    in.action_indices = {1, 2};
+    REQUIRE((*g)->filter(ctx, in));
+    REQUIRE(in.action_indices.size() == 2);  // both reachable, nothing blacklisted
+    auto plan = (*g)->plan_to(ctx, in, 1);
+    REQUIRE(plan);
+    REQUIRE(plan->has_value());
+    REQUIRE((*plan)->points.size() >= 2);
+    CHECK(distance((*plan)->points.front(), Point2{10, 10}) < 1e-9);
+    CHECK(distance((*plan)->points.back(), in.positions[2]) < 1e-9);
+    CHECK_FALSE((*g)->plan_to(ctx, in, 2));  // out of range: refused by the adapter
+    auto back = (*g)->recover(ctx);
+    REQUIRE(back);  // a recovery path (or none): never an error
+    PolicyInput again = in;
+    REQUIRE((*g)->filter(ctx, again));
+    CHECK(again.action_indices.size() <= in.action_indices.size());
   }
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/version.hpp"
 #include "pegnav/plugin/registry.hpp"
 
 using namespace pegnav;
@@ -30,11 +31,13 @@ TEST_CASE("a shared object without the entry symbol is refused", "[registry]") {
 TEST_CASE("an ABI major mismatch is refused before anything is called", "[registry]") {
   // The entry has null function pointers: calling anything would crash the test.
   CHECK_THAT(refusal("pegnav_bad_abi.so"),
-             Catch::Contains("ABI mismatch: plugin ABI 2.0, host ABI 1.0"));
+             Catch::Contains("ABI mismatch: plugin ABI 2.0, host ABI 1." +
+                             std::to_string(PEGNAV_ABI_MINOR)));
 }
 
 TEST_CASE("a newer ABI minor version is refused", "[registry]") {
-  CHECK_THAT(refusal("pegnav_newer_minor.so"), Catch::Contains("plugin needs ABI 1.1"));
+  CHECK_THAT(refusal("pegnav_newer_minor.so"),
+             Catch::Contains("plugin needs ABI 1." + std::to_string(PEGNAV_ABI_MINOR + 1)));
 }
 
 TEST_CASE("a type-layout mismatch is refused", "[registry]") {

@@ -41,6 +41,20 @@ std::optional<std::vector<RoadmapVertex>> astar(const Roadmap& g, RoadmapVertex 
   return path;
 }
 
+std::vector<std::pair<RoadmapVertex, RoadmapVertex>> blocked_edges(
+    const Roadmap& g, const OccupancyGrid& belief, std::span<const RoadmapVertex> path,
+    RoadmapVertex robot_vertex, double radius) {
+  std::vector<std::pair<RoadmapVertex, RoadmapVertex>> out;
+  const auto n = boost::num_vertices(g);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const RoadmapVertex a = path[i - 1], b = path[i];
+    if (a >= n || b >= n || !boost::edge(a, b, g).second) continue;
+    const double clearance = (a == robot_vertex || b == robot_vertex) ? 0.0 : radius;
+    if (!segment_clear(belief, g[a].position, g[b].position, clearance)) out.emplace_back(a, b);
+  }
+  return out;
+}
+
 double path_length(const Roadmap& g, std::span<const RoadmapVertex> path) {
   double len = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {

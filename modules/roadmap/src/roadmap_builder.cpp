@@ -120,20 +120,6 @@ CellIndex RoadmapBuilder::frontier_witness(RoadmapVertex v) const {
   return v < node_state_.size() ? node_state_[v].witness : CellIndex{};
 }
 
-std::size_t RoadmapBuilder::remove_blocked_edges(const OccupancyGrid& belief,
-                                                 std::span<const RoadmapVertex> path) {
-  std::size_t removed = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const RoadmapVertex a = path[i - 1], b = path[i];
-    if (!boost::edge(a, b, graph_).second) continue;
-    const double clearance = (a == robot_vertex_ || b == robot_vertex_) ? 0.0 : p_.robot_radius;
-    if (segment_clear(belief, graph_[a].position, graph_[b].position, clearance)) continue;
-    boost::remove_edge(a, b, graph_);
-    ++removed;
-  }
-  return removed;
-}
-
 bool RoadmapBuilder::remove_edge(RoadmapVertex a, RoadmapVertex b) {
   const auto n = boost::num_vertices(graph_);
   if (a >= n || b >= n || !boost::edge(a, b, graph_).second) return false;

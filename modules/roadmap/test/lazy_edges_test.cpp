@@ -3,11 +3,12 @@
 
 #include <vector>
 
+#include "pegnav/roadmap/planning.hpp"
 #include "pegnav/roadmap/roadmap_builder.hpp"
 
 using namespace pegnav;
 
-TEST_CASE("remove_blocked_edges drops exactly the edges a new wall blocks", "[roadmap][lazy]") {
+TEST_CASE("blocked_edges names exactly the edges a new wall blocks", "[roadmap][lazy]") {
   OccupancyGrid belief(100, 100, 0.2, {}, Cell::free);
   std::vector<CellIndex> fresh;
   for (int y = 0; y < 100; ++y)
@@ -29,12 +30,18 @@ TEST_CASE("remove_blocked_edges drops exactly the edges a new wall blocks", "[ro
   }
   REQUIRE(a != no_vertex);
   const std::vector<RoadmapVertex> path = {a, c};
-  CHECK(b.remove_blocked_edges(belief, path) == 0);  // nothing blocks it yet
+  const double r = b.params().robot_radius;
+  CHECK(blocked_edges(g, belief, path, b.robot_vertex(), r).empty());  // nothing blocks it yet
   OccupancyGrid walled = belief;
   walled.set(walled.to_cell(0.5 * (g[a].position + g[c].position)), Cell::occupied);
+  const auto blocked = blocked_edges(g, walled, path, b.robot_vertex(), r);
+  REQUIRE(blocked.size() == 1);
+  CHECK(blocked[0] == std::pair{a, c});
+  // At the robot's own node the relaxed test holds: only a wall on the segment itself blocks.
+  const std::vector<RoadmapVertex> reversed = {c, a};
+  CHECK(blocked_edges(g, walled, reversed, a, r).size() == 1);
   const auto before = boost::num_edges(g);
-  CHECK(b.remove_blocked_edges(walled, path) == 1);
-  CHECK_FALSE(boost::edge(a, c, g).second);
+  CHECK(b.remove_edge(a, c));
   CHECK(boost::num_edges(g) == before - 1);
-  CHECK(b.remove_blocked_edges(walled, path) == 0);  // already gone
+  CHECK(blocked_edges(g, walled, path, b.robot_vertex(), r).empty());  // already gone
 }

@@ -22,7 +22,8 @@ namespace pegnav::extractors {
 class Adjacent {
  public:
   using concept_tag = graph_extractor_tag;
-  static constexpr std::uint64_t capabilities = capability::deterministic | capability::incremental;
+  static constexpr std::uint64_t capabilities =
+      capability::deterministic | capability::roadmap_actions;
 
   struct Params {
     double goal_distance_scale = default_goal_distance_scale;

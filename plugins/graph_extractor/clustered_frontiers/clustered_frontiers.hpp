@@ -20,7 +20,7 @@ class ClusteredFrontiers {
  public:
   using concept_tag = graph_extractor_tag;
   static constexpr std::uint64_t capabilities =
-      capability::deterministic | capability::needs_frontiers;
+      capability::deterministic | capability::roadmap_actions;
 
   struct Params {
     double goal_distance_scale = default_goal_distance_scale;

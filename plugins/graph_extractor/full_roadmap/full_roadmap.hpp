@@ -16,7 +16,7 @@ class FullRoadmap {
  public:
   using concept_tag = graph_extractor_tag;
   static constexpr std::uint64_t capabilities =
-      capability::deterministic | capability::needs_full_roadmap | capability::needs_frontiers;
+      capability::deterministic | capability::roadmap_actions;
 
   struct Params {
     double goal_distance_scale = default_goal_distance_scale;

@@ -20,13 +20,14 @@ struct Steps {
 };
 
 Steps walk(Waypoint& c, const OccupancyGrid& map, Pose2 start, int max_steps,
-           bool stop_on_replan = true) {
+           bool stop_on_replan = true, double radius = 0.25) {
   Steps s;
   s.poses.push_back(start);
   for (int k = 0; k < max_steps; ++k) {
     ControlInput in;
     in.pose = s.poses.back();
     in.local_map = &map;
+    in.robot_radius = radius;
     auto out = c.compute(in);
     REQUIRE(out);
     REQUIRE(out->next_pose.has_value());
@@ -41,11 +42,10 @@ Steps walk(Waypoint& c, const OccupancyGrid& map, Pose2 start, int max_steps,
   return s;
 }
 
-Waypoint::Params params(double step, int replan_steps = 0, double radius = 0.25) {
+Waypoint::Params params(double step, int replan_steps = 0) {
   Waypoint::Params p;
   p.step = step;
   p.replan_steps = replan_steps;
-  p.robot_radius = radius;
   return p;
 }
 
@@ -97,10 +97,10 @@ TEST_CASE("waypoint stops at a vertex rather than cutting a corner through an ob
   OccupancyGrid map(60, 60, 0.1, {}, Cell::free);
   map.set({28, 11}, Cell::occupied);  // [2.8, 2.9] x [1.1, 1.2]: inside the corner's chord
   // A thin robot (2 cm): the legs clear the cell by 10 cm, the corner's chord crosses it.
-  Waypoint c(params(0.5, 0, 0.02));
+  Waypoint c(params(0.5, 0));
   const std::vector<Point2> path = {{1, 1}, {3, 1}, {3, 3}};
   REQUIRE(c.set_path(path));
-  const Steps s = walk(c, map, {2.75, 1, 0}, 3, false);
+  const Steps s = walk(c, map, {2.75, 1, 0}, 3, false, 0.02);
   REQUIRE(s.poses.size() == 4);
   CHECK(s.poses[1].x == Approx(3.0));  // stopped on the vertex (0.25 m)
   CHECK(s.poses[1].y == Approx(1.0));
@@ -110,9 +110,9 @@ TEST_CASE("waypoint stops at a vertex rather than cutting a corner through an ob
 
   // Without the obstacle the same step rounds the corner (0.5 m of arc).
   OccupancyGrid open(60, 60, 0.1, {}, Cell::free);
-  Waypoint c2(params(0.5, 0, 0.02));
+  Waypoint c2(params(0.5, 0));
   REQUIRE(c2.set_path(path));
-  const Steps s2 = walk(c2, open, {2.75, 1, 0}, 1, false);
+  const Steps s2 = walk(c2, open, {2.75, 1, 0}, 1, false, 0.02);
   REQUIRE(s2.poses.size() == 2);
   CHECK(s2.poses[1].x == Approx(3.0));
   CHECK(s2.poses[1].y == Approx(1.25));

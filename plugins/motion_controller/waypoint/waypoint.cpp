@@ -62,7 +62,7 @@ Result<ControlOutput> Waypoint::compute(const ControlInput& in) {
   Point2 next = path_.at(s_target);
   // Off the path (or a one-point path): never move farther than one step.
   if (const double d = distance(p, next); d > p_.step) next = p + (p_.step / d) * (next - p);
-  bool blocked = sweep_collides(*in.local_map, p, next, p_.robot_radius, false);
+  bool blocked = sweep_collides(*in.local_map, p, next, in.robot_radius, false);
   if (blocked && path_.points().size() > 1) {
     // The chord rounds a vertex through an obstacle: stop at the first vertex on the way.
     const std::size_t seg = path_.segment_at(s_);
@@ -70,7 +70,7 @@ Result<ControlOutput> Waypoint::compute(const ControlInput& in) {
       if (path_.vertex_s(i) <= s_ + 1e-9) continue;
       const Point2 v = path_.points()[i];
       if (distance(p, v) <= p_.step + 1e-9 &&
-          !sweep_collides(*in.local_map, p, v, p_.robot_radius, false)) {
+          !sweep_collides(*in.local_map, p, v, in.robot_radius, false)) {
         next = v;
         blocked = false;
       }
@@ -88,7 +88,7 @@ Result<ControlOutput> Waypoint::compute(const ControlInput& in) {
       const double turn = ((k + 1) / 2) * (M_PI / 12.0) * (k % 2 ? 1.0 : -1.0);
       const Point2 q = p + len * Point2{std::cos(base + turn), std::sin(base + turn)};
       if (distance(q, target) < distance(p, target) &&
-          !sweep_collides(*in.local_map, p, q, p_.robot_radius, false)) {
+          !sweep_collides(*in.local_map, p, q, in.robot_radius, false)) {
         next = q;
         blocked = false;
       }

@@ -32,7 +32,6 @@ class Waypoint {
   struct Params {
     double step = 0.5;
     int replan_steps = 10;
-    double robot_radius = 0.25;
     double goal_tolerance = 0.01;
 
     static auto fields() {
@@ -41,7 +40,6 @@ class Waypoint {
           param("replan_steps", &Params::replan_steps,
                 "steps after set_path before status replan (0: never)")
               .in(0, 1000000),
-          param("robot_radius", &Params::robot_radius, "disc swept by each step (m)").in(0.0, 5.0),
           param("goal_tolerance", &Params::goal_tolerance,
                 "distance to the path end that counts as arrived (m)")
               .in(0.0, 10.0)};

@@ -23,7 +23,7 @@ class LearnedPolicy {
  public:
   using concept_tag = frontier_policy_tag;
   static constexpr std::uint64_t capabilities =
-      capability::learned | capability::needs_frontiers | capability::needs_belief_map;
+      capability::needs_full_roadmap | capability::needs_belief_map;
 
   struct Params {
     /// Weights file; empty: the model shipped with pegnav (lib/pegnav/models/learned.pt next

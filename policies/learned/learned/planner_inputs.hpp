@@ -37,7 +37,6 @@
 namespace pegnav::learned {
 
 struct PlannerInputParams {
-  double clearance = 0.25;        ///< geodesic obstacle inflation (m), the optimistic planner's
   double distance_scale = 160.0;  ///< metres mapped to 1 (the extractors' goal_distance_scale)
   double excess_scale = 20.0;     ///< metres of excess mapped to 1
   double near = 2.0;              ///< layout window half-size (m), level 2

@@ -46,9 +46,9 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
                           std::to_string(in.features.cols()) + " feature columns, expected " +
                           std::to_string(feature::count));
   const DistanceField& field =
-      cache_.get(*state.belief, state.goal, p_.clearance, /*unknown_as_free=*/true);
+      cache_.get(*state.belief, state.goal, state.robot_radius, /*unknown_as_free=*/true);
   const OccupancyGrid& grid = cache_.grid();
-  const double search = policies::field_search_radius(p_.clearance, grid);
+  const double search = policies::field_search_radius(state.robot_radius, grid);
   const auto costs = policies::node_costs(in, state, field, grid, search);
   double best = std::numeric_limits<double>::infinity();
   for (const auto a : in.action_indices)

@@ -9,7 +9,7 @@ namespace {
 struct TestStar {
   using concept_tag = pegnav::graph_extractor_tag;
   static constexpr std::uint64_t capabilities =
-      pegnav::capability::deterministic | pegnav::capability::needs_frontiers |
+      pegnav::capability::deterministic | pegnav::capability::roadmap_actions |
       pegnav::capability::test_only;
   using Params = pegnav::NoParams;
   explicit TestStar(const Params&) {}

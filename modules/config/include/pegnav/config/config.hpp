@@ -8,7 +8,8 @@
 ///     map_source:        {plugin: dungeon_generator, difficulty: complex}
 ///     graph_extractor:   {plugin: path_extended}
 ///     frontier_policy:   {plugin: utility}
-///     motion_controller: {plugin: roadmap_astar, replan_steps: 10}
+///     global_planner:    {plugin: roadmap_lazy_astar}
+///     motion_controller: {plugin: carrot_dwa, replan_steps: 10}
 ///   training: {episodes: 3000}          # optional, read by `pegnav train` only
 ///
 /// Every value keeps its file and line, so errors found later (unknown key, bad type, value
@@ -33,6 +34,7 @@ struct NavigatorConfig {
   ParamBlock map_source;       ///< `plugin` empty when the config names none
   ParamBlock graph_extractor;
   ParamBlock frontier_policy;
+  ParamBlock global_planner;  ///< `plugin` empty when the config names none (the default)
   ParamBlock motion_controller;
   ParamBlock training;  ///< top-level `training:` (pegnav train only; scalar keys)
 

@@ -1,5 +1,5 @@
 #pragma once
-/// What the four extension points have in common: kinds, capability flags, opt-in tags, the
+/// What the five extension points have in common: kinds, capability flags, opt-in tags, the
 /// runtime base interface and the exception guard used by every adapter.
 
 #include <cstdint>
@@ -20,7 +20,13 @@ enum class PluginKind : std::uint32_t {
   graph_extractor = 2,
   frontier_policy = 3,
   motion_controller = 4,
+  global_planner = 5,
 };
+
+/// Every kind, in the order of the pipeline.
+inline constexpr PluginKind all_kinds[] = {PluginKind::map_source, PluginKind::graph_extractor,
+                                           PluginKind::frontier_policy, PluginKind::global_planner,
+                                           PluginKind::motion_controller};
 
 constexpr std::string_view to_string(PluginKind k) {
   switch (k) {
@@ -28,25 +34,28 @@ constexpr std::string_view to_string(PluginKind k) {
     case PluginKind::graph_extractor: return "graph_extractor";
     case PluginKind::frontier_policy: return "frontier_policy";
     case PluginKind::motion_controller: return "motion_controller";
+    case PluginKind::global_planner: return "global_planner";
   }
   return "unknown";
 }
 
-/// Capability flags (OMPL's PlannerSpecs): let the host refuse a pipeline that cannot work
-/// before it runs, and let tools group plugins.
+/// Capability flags (OMPL's PlannerSpecs): what a plugin needs and what it can do. The host
+/// checks every one before anything runs (nav/compose) and hands a plugin only what its flags
+/// grant: a policy sees the roadmap only with `needs_full_roadmap`, the belief only with
+/// `needs_belief_map`, the ground truth only with `privileged`.
 namespace capability {
 inline constexpr std::uint64_t none = 0;
 inline constexpr std::uint64_t deterministic = 1u << 0;       ///< same input, same output
 inline constexpr std::uint64_t needs_belief_map = 1u << 1;    ///< reads the belief grid
 inline constexpr std::uint64_t needs_full_roadmap = 1u << 2;  ///< reads all of G_r each call
 inline constexpr std::uint64_t privileged = 1u << 3;          ///< reads the ground truth
-inline constexpr std::uint64_t learned = 1u << 4;             ///< uses trained weights
-inline constexpr std::uint64_t needs_frontiers = 1u << 5;     ///< needs frontier nodes
 inline constexpr std::uint64_t kinematic_mode = 1u << 6;      ///< controller for (v, omega)
 inline constexpr std::uint64_t waypoint_mode = 1u << 7;       ///< controller for discrete steps
 inline constexpr std::uint64_t dynamic_obstacles = 1u << 8;   ///< handles moving obstacles
-inline constexpr std::uint64_t incremental = 1u << 9;         ///< cost grows with output size
 inline constexpr std::uint64_t test_only = 1u << 10;          ///< exists for the test suite
+/// Extractor: every action node is a roadmap vertex (`PolicyInput::vertices`), so a roadmap
+/// planner can reach it. Global planner: needs such action nodes.
+inline constexpr std::uint64_t roadmap_actions = 1u << 11;
 
 struct Named {
   std::uint64_t bit;
@@ -55,10 +64,9 @@ struct Named {
 inline constexpr Named all[] = {
     {deterministic, "deterministic"},   {needs_belief_map, "needs_belief_map"},
     {needs_full_roadmap, "needs_full_roadmap"}, {privileged, "privileged"},
-    {learned, "learned"},               {needs_frontiers, "needs_frontiers"},
     {kinematic_mode, "kinematic_mode"}, {waypoint_mode, "waypoint_mode"},
-    {dynamic_obstacles, "dynamic_obstacles"}, {incremental, "incremental"},
-    {test_only, "test_only"},
+    {dynamic_obstacles, "dynamic_obstacles"}, {test_only, "test_only"},
+    {roadmap_actions, "roadmap_actions"},
 };
 
 /// Comma-separated names of the set bits ("-" when none).
@@ -75,6 +83,7 @@ struct map_source_tag {};
 struct graph_extractor_tag {};
 struct frontier_policy_tag {};
 struct motion_controller_tag {};
+struct global_planner_tag {};
 
 template <class T, class Tag>
 concept Tagged = requires { typename T::concept_tag; } &&

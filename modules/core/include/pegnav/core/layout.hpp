@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/map_source.hpp"
 #include "pegnav/core/motion_controller.hpp"
@@ -26,7 +27,8 @@ constexpr std::uint64_t layout_fingerprint() {
                           sizeof(Roadmap), sizeof(RoadmapNode), sizeof(PolicyInput),
                           alignof(PolicyInput), sizeof(FeatureMatrix), sizeof(Scenario),
                           sizeof(EpisodeRequest), sizeof(NavState), sizeof(PolicyContext),
-                          sizeof(ControlInput), sizeof(ControlOutput), sizeof(ParamBlock),
+                          sizeof(ControlInput), sizeof(ControlOutput),
+                          sizeof(PlanningContext), sizeof(GlobalPlan), sizeof(ParamBlock),
                           sizeof(ParamValue), sizeof(Error), sizeof(Result<PolicyInput>),
                           sizeof(std::string)})
     mix(v);

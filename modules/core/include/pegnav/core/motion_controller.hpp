@@ -20,6 +20,7 @@ struct ControlInput {
   const OccupancyGrid* local_map = nullptr;     ///< belief window around the robot
   std::span<const DynamicObstacle> obstacles;   ///< moving obstacles currently seen
   double dt = 0.1;                              ///< control period (s)
+  double robot_radius = 0.25;                   ///< the navigator's robot radius (m)
 };
 
 struct ControlOutput {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/layout.hpp"
 #include "pegnav/core/map_source.hpp"
@@ -26,7 +27,7 @@ PEGNAV_ABI_NAMESPACE_BEGIN
 template <class>
 inline constexpr bool always_false = false;
 
-/// Runtime interface and adapter for a model of one of the four concepts.
+/// Runtime interface and adapter for a model of one of the five concepts.
 template <class T>
 struct extension_traits {
   static_assert(always_false<T>, "type models none of the pegnav extension concepts");
@@ -54,6 +55,13 @@ template <class T>
 struct extension_traits<T> {
   using interface = MotionControllerInterface;
   using adapter = MotionControllerAdapter<T>;
+};
+
+template <class T>
+  requires GlobalPlanner<T>
+struct extension_traits<T> {
+  using interface = GlobalPlannerInterface;
+  using adapter = GlobalPlannerAdapter<T>;
 };
 
 template <class T>

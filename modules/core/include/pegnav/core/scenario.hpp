@@ -38,7 +38,8 @@ struct DynamicObstacle {
   double radius = 0.3;
 };
 
-/// The robot's knowledge at a decision: all a deployable policy may look at.
+/// The robot's knowledge at a decision: all a deployable policy may look at. A plugin gets
+/// `roadmap` and `belief` only when its capabilities grant them (null otherwise).
 struct NavState {
   const Roadmap* roadmap = nullptr;
   const OccupancyGrid* belief = nullptr;
@@ -57,6 +58,8 @@ struct NavState {
   std::uint64_t decision = 0;
   /// Path length the robot has driven so far in the episode (odometry, metres).
   double travelled = 0.0;
+  /// The robot's radius (the navigator's `robot_radius`, the one setting for every plugin).
+  double robot_radius = 0.25;
 };
 
 PEGNAV_ABI_NAMESPACE_END

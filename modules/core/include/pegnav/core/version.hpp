@@ -5,7 +5,7 @@
 /// against another major version cannot silently link against this host's types.
 
 #define PEGNAV_ABI_MAJOR 1
-#define PEGNAV_ABI_MINOR 0
+#define PEGNAV_ABI_MINOR 1
 
 #define PEGNAV_ABI_NAMESPACE_BEGIN inline namespace abi_v1 {
 #define PEGNAV_ABI_NAMESPACE_END }

@@ -6,6 +6,7 @@
 
 #include "pegnav/config/config.hpp"
 #include "pegnav/core/frontier_policy.hpp"
+#include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/map_source.hpp"
 #include "pegnav/core/motion_controller.hpp"
@@ -26,6 +27,8 @@ struct NavigatorParams {
   double lidar_range = 16.0;
   double lidar_resolution_deg = 0.5;
   double lidar_noise = 0.0;
+  /// The robot's radius: the one setting for the roadmap's clearance, the planners and the
+  /// controllers (they get it from the navigator, not from their own params).
   double robot_radius = 0.25;
   double max_speed = 1.0;
   double max_turn_rate = 1.5;
@@ -36,8 +39,11 @@ struct NavigatorParams {
   double crowd_speed = 0.6;
   /// Consecutive failed decisions (no plan / controller stuck) before the episode ends `stuck`.
   int max_failed_decisions = 8;
-  /// A waypoint the controller got stuck on is not chosen again within this radius (m).
-  double blacklist_radius = 1.0;
+  /// Wall-clock limits (s; 0 = off): a decision (extractor + policy + planning) or a whole
+  /// episode that takes longer ends the episode `timeout` with the limit as its reason. They
+  /// are checked when the call returns: a call that never returns is not interrupted.
+  double decision_time_limit = 0.0;
+  double episode_time_limit = 0.0;
 
   static auto fields() {
     using P = NavigatorParams;
@@ -66,9 +72,12 @@ struct NavigatorParams {
         param("max_failed_decisions", &P::max_failed_decisions,
               "consecutive failed decisions before giving up")
             .in(1, 1000),
-        param("blacklist_radius", &P::blacklist_radius,
-              "radius around a stuck waypoint that is not chosen again (m)")
-            .in(0.0, 20.0)};
+        param("decision_time_limit", &P::decision_time_limit,
+              "wall-clock limit of one decision (s, 0: none); over it the episode fails")
+            .in(0.0, 1e6),
+        param("episode_time_limit", &P::episode_time_limit,
+              "wall-clock limit of one episode (s, 0: none); over it the episode fails")
+            .in(0.0, 1e6)};
   }
   std::int64_t step_limit() const {
     if (max_steps > 0) return max_steps;
@@ -82,19 +91,30 @@ struct Pipeline {
   PluginHandle<MapSourceInterface> map_source;  ///< empty when the config names none
   PluginHandle<GraphExtractorInterface> graph_extractor;
   PluginHandle<FrontierPolicyInterface> frontier_policy;
+  PluginHandle<GlobalPlannerInterface> global_planner;
   PluginHandle<MotionControllerInterface> motion_controller;
-  PluginInfo map_source_info, graph_extractor_info, frontier_policy_info,
+  PluginInfo map_source_info, graph_extractor_info, frontier_policy_info, global_planner_info,
       motion_controller_info;
 };
+
+/// The global planner a config gets when it names none.
+inline constexpr const char* default_global_planner = "roadmap_lazy_astar";
 
 struct ComposeOptions {
   /// The map source may come from the command line (`--map F`) instead of the config.
   bool require_map_source = true;
+  /// false: do not create the map source even when the config names one (a navigator on a
+  /// robot needs none).
+  bool create_map_source = true;
   /// false: leave `Pipeline::frontier_policy` empty; the caller installs its own (the trainer
   /// runs the policy being learned in-process).
   bool create_frontier_policy = true;
 };
 
+/// Builds the plugins of `config` and checks every pairing from the capabilities before
+/// anything runs: controller and fidelity, moving obstacles and controller, extractor actions
+/// and global planner. A privileged policy is checked when the navigator starts (only the
+/// simulator has the ground truth). Errors name the config file, line and block.
 Result<Pipeline> compose(const NavigatorConfig& config, const Registry& registry,
                          const ComposeOptions& options = {});
 

@@ -4,7 +4,10 @@
 
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
+
+#include "pegnav/core/grid.hpp"
 
 #include "pegnav/core/roadmap.hpp"
 #include "pegnav/core/types.hpp"
@@ -18,6 +21,15 @@ namespace pegnav {
 /// in the graph.
 std::optional<std::vector<RoadmapVertex>> astar(const Roadmap& graph, RoadmapVertex from,
                                                 RoadmapVertex to);
+
+/// Lazy edge check (as in Lazy PRM): an edge is laid while the cells beside it may still be
+/// unknown, so a wall seen later can stand closer than the robot radius. Returns the edges of
+/// `path` (consecutive vertices that are adjacent) that a disc of `radius` can no longer drive
+/// along on `belief`; edges at `robot_vertex` keep the relaxed test (radius 0) they were laid
+/// with.
+std::vector<std::pair<RoadmapVertex, RoadmapVertex>> blocked_edges(
+    const Roadmap& graph, const OccupancyGrid& belief, std::span<const RoadmapVertex> path,
+    RoadmapVertex robot_vertex, double radius);
 
 /// Sum of the edge lengths along `path` (metres); consecutive vertices that are not adjacent
 /// count their Euclidean distance.

@@ -27,7 +27,8 @@ struct RoadmapParams {
   double connection_radius = 3.0;
   /// ...and at most this many new edges per new node, nearest first (PRM's k-nearest).
   int max_neighbours = 6;
-  /// Clearance kept by every node and edge from occupied cells (m).
+  /// Clearance kept by every node and edge from occupied cells (m). Not a config key: the
+  /// navigator sets it to its `robot_radius`.
   double robot_radius = 0.25;
   /// A node is a frontier node when it sees a frontier cell within this radius (m).
   double observation_radius = 1.5;
@@ -45,7 +46,6 @@ struct RoadmapParams {
             .in(0.05, 20.0),
         param("connection_radius", &P::connection_radius, "maximum edge length (m)").in(0.1, 50.0),
         param("max_neighbours", &P::max_neighbours, "new edges per new node (k nearest)").in(1, 64),
-        param("robot_radius", &P::robot_radius, "edge and node clearance (m)").in(0.0, 5.0),
         param("observation_radius", &P::observation_radius,
               "radius of the frontier test around a node (m)")
             .in(0.05, 50.0),
@@ -88,14 +88,6 @@ class RoadmapBuilder {
   /// nodes get their frontier status re-tested on the next update. No-op when `from` is past
   /// the end.
   void apply_loop_closure_offset(Point2 offset, RoadmapVertex from);
-  /// Lazy edge check (as in Lazy PRM): an edge is laid while the cells beside it may still be
-  /// unknown, so a wall seen later can stand closer than the robot radius. Removes the edges of
-  /// `path` (consecutive vertices) that the robot's disc can no longer drive along on
-  /// `belief` — edges at the robot's own node keep the relaxed test they were laid with — and
-  /// returns how many it removed. The navigator calls it on every planned path.
-  std::size_t remove_blocked_edges(const OccupancyGrid& belief,
-                                   std::span<const RoadmapVertex> path);
-
   /// Clears everything (new episode); the random stream restarts from `seed`.
   void reset(std::uint64_t seed);
 

@@ -34,7 +34,7 @@
 
 namespace pegnav::control {
 
-class RoadmapAstar {
+class CarrotDwa {
  public:
   using concept_tag = motion_controller_tag;
   static constexpr std::uint64_t capabilities =
@@ -47,7 +47,6 @@ class RoadmapAstar {
     double max_turn_rate = 1.5;
     double max_accel = 2.5;
     double max_turn_accel = 10.0;
-    double robot_radius = 0.25;
     double safety_margin = 0.02;
     double goal_tolerance = 0.3;
     double horizon = 1.5;
@@ -79,7 +78,6 @@ class RoadmapAstar {
           param("max_turn_accel", &Params::max_turn_accel,
                 "angular acceleration of the window (rad/s^2)")
               .in(0.01, 1000.0),
-          param("robot_radius", &Params::robot_radius, "disc footprint (m)").in(0.01, 5.0),
           param("safety_margin", &Params::safety_margin,
                 "added to the radius in the collision checks (m)")
               .in(0.0, 1.0),
@@ -117,7 +115,7 @@ class RoadmapAstar {
     }
   };
 
-  explicit RoadmapAstar(const Params& p) : p_(p) {}
+  explicit CarrotDwa(const Params& p) : p_(p) {}
 
   Result<void> set_path(std::span<const Point2> path);
   Result<ControlOutput> compute(const ControlInput& in);
@@ -164,6 +162,6 @@ class RoadmapAstar {
   bool stuck_ = false;
 };
 
-static_assert(MotionController<RoadmapAstar>);
+static_assert(MotionController<CarrotDwa>);
 
 }  // namespace pegnav::control

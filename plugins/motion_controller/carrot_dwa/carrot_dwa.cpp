@@ -1,4 +1,4 @@
-#include "roadmap_astar/roadmap_astar.hpp"
+#include "carrot_dwa/carrot_dwa.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr const char* who = "roadmap_astar";
+constexpr const char* who = "carrot_dwa";
 
 /// Exact 1-D squared distance transform (Felzenszwalb & Huttenlocher 2012): d[q] =
 /// min_r (q - r)^2 + f[r], as the lower envelope of parabolas rooted at each r.
@@ -58,7 +58,7 @@ bool finite(double v) {
 /// Distance (m) from each cell centre of a square around the robot to the nearest blocking
 /// (occupied, unknown or outside) cell centre. Only the square the rollouts can reach plus
 /// the clearance cap matters, so the cost does not grow with the local window's size.
-struct RoadmapAstar::LocalField {
+struct CarrotDwa::LocalField {
   const OccupancyGrid* grid = nullptr;
   CellIndex lo{};
   int w = 0, h = 0;
@@ -117,7 +117,7 @@ struct RoadmapAstar::LocalField {
   }
 };
 
-Result<void> RoadmapAstar::set_path(std::span<const Point2> path) {
+Result<void> CarrotDwa::set_path(std::span<const Point2> path) {
   if (auto r = check_path(path, who); !r) return r;
   Polyline next(path);
   // Same waypoint: keep the stuck detector running across the navigator's periodic replans.
@@ -131,7 +131,7 @@ Result<void> RoadmapAstar::set_path(std::span<const Point2> path) {
   return ok();
 }
 
-void RoadmapAstar::reset() {
+void CarrotDwa::reset() {
   path_ = Polyline();
   has_path_ = false;
   s_ = 0.0;
@@ -141,7 +141,7 @@ void RoadmapAstar::reset() {
   reset_detector();
 }
 
-void RoadmapAstar::reset_detector() {
+void CarrotDwa::reset_detector() {
   detector_steps_ = 0;
   window_start_ = 0;
   window_remaining_ = inf;
@@ -150,13 +150,13 @@ void RoadmapAstar::reset_detector() {
   stuck_ = false;
 }
 
-Point2 RoadmapAstar::pick_carrot(const ControlInput& in) const {
+Point2 CarrotDwa::pick_carrot(const ControlInput& in) const {
   const Point2 p = in.pose.position();
   const double s_max = std::min(s_ + p_.lookahead, path_.length());
   const double ds = std::max(0.5 * in.local_map->resolution(), 0.02);
   for (double s = s_max; s > s_; s -= ds) {
     const Point2 c = path_.at(s);
-    if (!sweep_collides(*in.local_map, p, c, p_.robot_radius, p_.unknown_blocks)) return c;
+    if (!sweep_collides(*in.local_map, p, c, in.robot_radius, p_.unknown_blocks)) return c;
   }
   // Nothing ahead is reachable in a straight line (the path runs into an obstacle): keep
   // facing the lookahead point; the trajectory checks stop the robot, the stuck detector
@@ -164,15 +164,15 @@ Point2 RoadmapAstar::pick_carrot(const ControlInput& in) const {
   return path_.at(s_max);
 }
 
-RoadmapAstar::Rollout RoadmapAstar::rollout(const ControlInput& in, Twist cmd, Point2 carrot,
+CarrotDwa::Rollout CarrotDwa::rollout(const ControlInput& in, Twist cmd, Point2 carrot,
                                             const LocalField& field, bool escape) const {
   Rollout r;
   r.cmd = cmd;
   r.ttc = inf;
   const double rdt = std::max(in.dt, p_.horizon / 30.0);
   const int n = std::max(1, static_cast<int>(std::ceil(p_.horizon / rdt - 1e-9)));
-  const RobotParams model{p_.robot_radius, p_.max_speed, p_.max_turn_rate, rdt};
-  const double r_check = p_.robot_radius + p_.safety_margin;
+  const RobotParams model{in.robot_radius, p_.max_speed, p_.max_turn_rate, rdt};
+  const double r_check = in.robot_radius + p_.safety_margin;
   const double start_gap = field.gap(in.pose.position());
   Pose2 pose = in.pose;
   double clearance = inf;
@@ -192,10 +192,10 @@ RoadmapAstar::Rollout RoadmapAstar::rollout(const ControlInput& in, Twist cmd, P
       r.static_ok = false;
     }
     if (!r.static_ok) break;
-    clearance = std::min(clearance, g - p_.robot_radius);
+    clearance = std::min(clearance, g - in.robot_radius);
     for (const DynamicObstacle& o : in.obstacles) {
       const Point2 q = o.position + t * o.velocity;
-      const double gap = distance(next.position(), q) - p_.robot_radius - o.radius;
+      const double gap = distance(next.position(), q) - in.robot_radius - o.radius;
       clearance = std::min(clearance, gap);
       if (gap < p_.safety_margin && r.ttc == inf) r.ttc = t;
     }
@@ -203,7 +203,7 @@ RoadmapAstar::Rollout RoadmapAstar::rollout(const ControlInput& in, Twist cmd, P
   }
   // Contact now (k = 0) with a disc also counts: the fallback then maximises the gap.
   for (const DynamicObstacle& o : in.obstacles)
-    if (distance(in.pose.position(), o.position) - p_.robot_radius - o.radius < 0.0) r.ttc = 0.0;
+    if (distance(in.pose.position(), o.position) - in.robot_radius - o.radius < 0.0) r.ttc = 0.0;
   r.clearance = clearance;
   if (!r.static_ok) return r;
 
@@ -224,9 +224,9 @@ RoadmapAstar::Rollout RoadmapAstar::rollout(const ControlInput& in, Twist cmd, P
   return r;
 }
 
-Twist RoadmapAstar::plan(const ControlInput& in, Point2 carrot, const LocalField& field) {
+Twist CarrotDwa::plan(const ControlInput& in, Point2 carrot, const LocalField& field) {
   const bool escape = disc_collides(*in.local_map, in.pose.position(),
-                                    p_.robot_radius + p_.safety_margin, p_.unknown_blocks);
+                                    in.robot_radius + p_.safety_margin, p_.unknown_blocks);
   auto linspace = [](double lo, double hi, int n, std::vector<double>& out) {
     out.clear();
     if (n <= 1 || hi - lo < 1e-9) {
@@ -278,22 +278,22 @@ Twist RoadmapAstar::plan(const ControlInput& in, Point2 carrot, const LocalField
   return Twist{};
 }
 
-Twist RoadmapAstar::recover(const ControlInput& in, Point2 carrot) const {
+Twist CarrotDwa::recover(const ControlInput& in, Point2 carrot) const {
   const int half = std::max(1, p_.recovery_steps / 2);
   if (recovery_left_ > p_.recovery_steps - half && p_.backoff_speed > 0.0) {
     // Back off only when the reverse motion over the remaining backing phase is safe.
     const Twist back{-p_.backoff_speed, 0.0};
-    const RobotParams model{p_.robot_radius, p_.max_speed, p_.max_turn_rate, in.dt};
+    const RobotParams model{in.robot_radius, p_.max_speed, p_.max_turn_rate, in.dt};
     Pose2 pose = in.pose;
     bool safe = true;
     for (int k = 1; k <= recovery_left_ - (p_.recovery_steps - half) && safe; ++k) {
       const Pose2 next = integrate_motion(model, pose, back);
       if (sweep_collides(*in.local_map, pose.position(), next.position(),
-                         p_.robot_radius + p_.safety_margin, p_.unknown_blocks))
+                         in.robot_radius + p_.safety_margin, p_.unknown_blocks))
         safe = false;
       for (const DynamicObstacle& o : in.obstacles)
         if (distance(next.position(), o.position + (k * in.dt) * o.velocity) <
-            p_.robot_radius + o.radius + p_.safety_margin)
+            in.robot_radius + o.radius + p_.safety_margin)
           safe = false;
       pose = next;
     }
@@ -304,7 +304,7 @@ Twist RoadmapAstar::recover(const ControlInput& in, Point2 carrot) const {
   return Twist{0.0, std::clamp(err / in.dt, -p_.max_turn_rate, p_.max_turn_rate)};
 }
 
-Result<ControlOutput> RoadmapAstar::compute(const ControlInput& in) {
+Result<ControlOutput> CarrotDwa::compute(const ControlInput& in) {
   if (!has_path_)
     return make_error(Errc::invalid_input, std::string(who) + ": compute() before set_path()");
   if (!in.local_map || in.local_map->width() <= 0 || in.local_map->height() <= 0)
@@ -363,7 +363,7 @@ Result<ControlOutput> RoadmapAstar::compute(const ControlInput& in) {
     // max_speed * horizon; beyond that, the clearance term looks clearance_cap further and
     // the sweep-skipping bound r_check + one chord.
     const double chord = p_.max_speed * std::max(in.dt, p_.horizon / 30.0);
-    const double half = p_.max_speed * p_.horizon + p_.robot_radius + p_.safety_margin +
+    const double half = p_.max_speed * p_.horizon + in.robot_radius + p_.safety_margin +
                         std::max(p_.clearance_cap, chord) + 2.0 * in.local_map->resolution();
     const LocalField field(*in.local_map, p, half);
     out.command = plan(in, carrot_, field);

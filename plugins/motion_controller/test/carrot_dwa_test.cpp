@@ -1,4 +1,4 @@
-// roadmap_astar: path following, dynamic avoidance, replan clock, stuck detection.
+// carrot_dwa: path following, dynamic avoidance, replan clock, stuck detection.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 
 #include "pegnav/core/plugin.hpp"
 #include "pegnav/sim/robot.hpp"
-#include "roadmap_astar/roadmap_astar.hpp"
+#include "carrot_dwa/carrot_dwa.hpp"
 #include "test_worlds.hpp"
 
 using namespace pegnav;
@@ -28,7 +28,7 @@ struct Run {
 
 /// Closed loop: controller -> integrate_motion -> truth collision check, up to max_steps or
 /// until the status is not `following`.
-Run drive(RoadmapAstar& c, const OccupancyGrid& truth, Pose2 start, int max_steps,
+Run drive(CarrotDwa& c, const OccupancyGrid& truth, Pose2 start, int max_steps,
           std::vector<DynamicObstacle> discs = {}, Twist start_velocity = {}) {
   const RobotParams robot{};  // radius 0.25, 1 m/s, 1.5 rad/s, dt 0.1
   Run r;
@@ -60,29 +60,29 @@ Run drive(RoadmapAstar& c, const OccupancyGrid& truth, Pose2 start, int max_step
   return r;
 }
 
-RoadmapAstar::Params no_replan() {
-  RoadmapAstar::Params p;
+CarrotDwa::Params no_replan() {
+  CarrotDwa::Params p;
   p.replan_steps = 0;
   return p;
 }
 
 }  // namespace
 
-TEST_CASE("roadmap_astar models the motion-controller concept", "[control][roadmap_astar]") {
-  STATIC_REQUIRE(MotionController<RoadmapAstar>);
-  STATIC_REQUIRE((RoadmapAstar::capabilities & capability::kinematic_mode) != 0);
-  STATIC_REQUIRE((RoadmapAstar::capabilities & capability::dynamic_obstacles) != 0);
+TEST_CASE("carrot_dwa models the motion-controller concept", "[control][carrot_dwa]") {
+  STATIC_REQUIRE(MotionController<CarrotDwa>);
+  STATIC_REQUIRE((CarrotDwa::capabilities & capability::kinematic_mode) != 0);
+  STATIC_REQUIRE((CarrotDwa::capabilities & capability::dynamic_obstacles) != 0);
 }
 
-TEST_CASE("roadmap_astar follows an L-shaped corridor without touching the walls",
-          "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa follows an L-shaped corridor without touching the walls",
+          "[control][carrot_dwa]") {
   const double width = GENERATE(2.0, 1.2);
   INFO("corridor width " << width);
   // Horizontal leg along y = 2, then up along x = 8.
   const double h = width / 2.0;
   const auto truth = control::test::carve(
       12, 12, 0.1, {Box{1, 2 - h, 8 + h, 2 + h}, Box{8 - h, 2 - h, 8 + h, 10}});
-  RoadmapAstar c(no_replan());
+  CarrotDwa c(no_replan());
   const std::vector<Point2> path = {{2, 2}, {8, 2}, {8, 9}};
   REQUIRE(c.set_path(path));
   const Run r = drive(c, truth, {2, 2, 0}, 600);
@@ -93,10 +93,10 @@ TEST_CASE("roadmap_astar follows an L-shaped corridor without touching the walls
   CHECK(r.steps < 260);
 }
 
-TEST_CASE("roadmap_astar starts facing away from the path and still arrives",
-          "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa starts facing away from the path and still arrives",
+          "[control][carrot_dwa]") {
   const auto truth = control::test::carve(10, 6, 0.2, {Box{0.5, 0.5, 9.5, 5.5}});
-  RoadmapAstar c(no_replan());
+  CarrotDwa c(no_replan());
   const std::vector<Point2> path = {{2, 3}, {8, 3}};
   REQUIRE(c.set_path(path));
   const Run r = drive(c, truth, {2, 3, 3.0}, 400);
@@ -104,7 +104,7 @@ TEST_CASE("roadmap_astar starts facing away from the path and still arrives",
   CHECK(r.last == ControlStatus::arrived);
 }
 
-TEST_CASE("roadmap_astar avoids a disc crossing its path", "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa avoids a disc crossing its path", "[control][carrot_dwa]") {
   const double dir = GENERATE(1.0, -1.0);  // the disc comes from below / from above
   INFO("disc direction " << dir);
   const auto truth = control::test::carve(16, 10, 0.2, {Box{0.4, 0.4, 15.6, 9.6}});
@@ -129,7 +129,7 @@ TEST_CASE("roadmap_astar avoids a disc crossing its path", "[control][roadmap_as
     REQUIRE(gap < 0.0);
   }
 
-  RoadmapAstar c(no_replan());
+  CarrotDwa c(no_replan());
   REQUIRE(c.set_path(path));
   const Run r = drive(c, truth, {2, 5, 0}, 500, {disc});
   CHECK_FALSE(r.collided);
@@ -137,14 +137,14 @@ TEST_CASE("roadmap_astar avoids a disc crossing its path", "[control][roadmap_as
   CHECK(r.last == ControlStatus::arrived);
 }
 
-TEST_CASE("roadmap_astar reports replan after replan_steps, never with 0",
-          "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa reports replan after replan_steps, never with 0",
+          "[control][carrot_dwa]") {
   const auto truth = control::test::carve(30, 6, 0.2, {Box{0.4, 0.4, 29.6, 5.6}});
   const std::vector<Point2> path = {{2, 3}, {28, 3}};
   SECTION("replan_steps = 10") {
-    RoadmapAstar::Params p;
+    CarrotDwa::Params p;
     p.replan_steps = 10;
-    RoadmapAstar c(p);
+    CarrotDwa c(p);
     REQUIRE(c.set_path(path));
     const Run r = drive(c, truth, {2, 3, 0}, 100);
     CHECK(r.last == ControlStatus::replan);
@@ -156,7 +156,7 @@ TEST_CASE("roadmap_astar reports replan after replan_steps, never with 0",
     CHECK(r2.steps == 9);
   }
   SECTION("replan_steps = 0") {
-    RoadmapAstar c(no_replan());
+    CarrotDwa c(no_replan());
     REQUIRE(c.set_path(path));
     const Run r = drive(c, truth, {2, 3, 0}, 200);
     CHECK(r.last != ControlStatus::replan);
@@ -164,13 +164,13 @@ TEST_CASE("roadmap_astar reports replan after replan_steps, never with 0",
   }
 }
 
-TEST_CASE("roadmap_astar detects a dead end, recovers a bounded number of times, then stuck",
-          "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa detects a dead end, recovers a bounded number of times, then stuck",
+          "[control][carrot_dwa]") {
   // The path runs straight through a wall that closes the corridor.
   auto truth = control::test::carve(14, 5, 0.2, {Box{0.4, 0.4, 13.6, 4.6}});
   control::test::paint(truth, Box{6.0, 0.0, 6.6, 5.0}, Cell::occupied);
   const std::vector<Point2> path = {{2, 2.5}, {12, 2.5}};
-  RoadmapAstar::Params p = no_replan();
+  CarrotDwa::Params p = no_replan();
   // Driving the 3.5 m to the wall (<= 100 steps, it slows down near it), then at most one
   // window that still saw progress, max_recoveries failed windows each followed by a
   // recovery, and the final failed window.
@@ -178,7 +178,7 @@ TEST_CASE("roadmap_astar detects a dead end, recovers a bounded number of times,
       100 + p.stuck_window * (p.max_recoveries + 2) + p.max_recoveries * (p.recovery_steps + 1);
 
   SECTION("one path") {
-    RoadmapAstar c(p);
+    CarrotDwa c(p);
     REQUIRE(c.set_path(path));
     const Run r = drive(c, truth, {2, 2.5, 0}, 2000);
     CHECK(r.last == ControlStatus::stuck);
@@ -203,7 +203,7 @@ TEST_CASE("roadmap_astar detects a dead end, recovers a bounded number of times,
 
   SECTION("replanned every 10 steps towards the same waypoint") {
     p.replan_steps = 10;
-    RoadmapAstar c(p);
+    CarrotDwa c(p);
     REQUIRE(c.set_path(path));
     Pose2 pose{2, 2.5, 0};
     Twist velocity{};
@@ -225,8 +225,8 @@ TEST_CASE("roadmap_astar detects a dead end, recovers a bounded number of times,
   }
 }
 
-TEST_CASE("roadmap_astar refuses bad input with a message", "[control][roadmap_astar]") {
-  RoadmapAstar c(RoadmapAstar::Params{});
+TEST_CASE("carrot_dwa refuses bad input with a message", "[control][carrot_dwa]") {
+  CarrotDwa c(CarrotDwa::Params{});
   const OccupancyGrid map(10, 10, 0.2, {}, Cell::free);
   ControlInput in;
   in.local_map = &map;
@@ -246,16 +246,16 @@ TEST_CASE("roadmap_astar refuses bad input with a message", "[control][roadmap_a
   CHECK_FALSE(c.compute(in));
 }
 
-TEST_CASE("roadmap_astar params are range-checked by name", "[control][roadmap_astar]") {
+TEST_CASE("carrot_dwa params are range-checked by name", "[control][carrot_dwa]") {
   ParamBlock b;
   b.path = "navigator.motion_controller";
   b.values["lookahead"] = ParamValue{"-1", "nav.yaml", 7};
-  auto r = parse_params<RoadmapAstar::Params>(b);
+  auto r = parse_params<CarrotDwa::Params>(b);
   REQUIRE_FALSE(r);
   CHECK_THAT(r.error().message, Catch::Contains("nav.yaml:7") && Catch::Contains("lookahead"));
   b.values.clear();
   b.values["replan_steps"] = ParamValue{"0", "nav.yaml", 8};
-  auto ok_r = parse_params<RoadmapAstar::Params>(b);
+  auto ok_r = parse_params<CarrotDwa::Params>(b);
   REQUIRE(ok_r);
   CHECK(ok_r->replan_steps == 0);
 }

@@ -1,0 +1,5 @@
+#include "roadmap_lazy_astar/roadmap_lazy_astar.hpp"
+
+#include "pegnav/core/plugin.hpp"
+
+PEGNAV_PLUGIN(pegnav::planning::RoadmapLazyAstar);

@@ -1,0 +1,1 @@
+pegnav_add_plugin(SOURCES plugin.cpp)
