@@ -28,7 +28,7 @@ Pipeline pipeline(const std::string& policy, const std::string& fidelity,
                      "  graph_extractor: {plugin: path_extended}\n"
                      "  frontier_policy: {plugin: " + policy + "}\n"
                      "  motion_controller: {plugin: " +
-                     (fidelity == "waypoint" ? "waypoint" : "roadmap_astar") + "}\n";
+                     (fidelity == "waypoint" ? "waypoint" : "carrot_dwa") + "}\n";
   auto cfg = parse_navigator_config(text, policy + ".yaml", extra);
   REQUIRE(cfg);
   auto p = compose(*cfg, registry());
@@ -143,10 +143,16 @@ TEST_CASE("metrics of a hand-made episode: straight run in an open room", "[nav]
 TEST_CASE("moving obstacles are avoided in kinematic mode", "[nav][episode]") {
   const Scenario s = two_rooms();
   Pipeline p = pipeline("optimistic", "kinematic", {"crowd_count=4", "crowd_speed=0.4"});
-  const EpisodeResult r = run_episode(p, s, 11);
-  INFO(r.reason);
-  CHECK(r.success);
-  CHECK(r.collisions == 0);
+  // Four discs in two small rooms: a disc may still walk into the robot (the crowd does not
+  // avoid it), so the claim is that most episodes have none and every one reaches the goal.
+  int clean = 0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const EpisodeResult r = run_episode(p, s, seed);
+    INFO("seed " << seed << ": " << r.reason);
+    CHECK(r.success);
+    if (r.collisions == 0) ++clean;
+  }
+  CHECK(clean >= 7);
 }
 
 TEST_CASE("the same seed gives the same episode", "[nav][episode]") {

@@ -9,7 +9,7 @@ namespace {
 struct FaultExtractor {
   using concept_tag = pegnav::graph_extractor_tag;
   static constexpr std::uint64_t capabilities =
-      pegnav::capability::needs_frontiers | pegnav::capability::test_only;
+      pegnav::capability::roadmap_actions | pegnav::capability::test_only;
   using Params = pegnav::NoParams;
   explicit FaultExtractor(const Params&) {}
 
