@@ -133,7 +133,7 @@ TEST_CASE("the roadmap block holds scalars and round-trips", "[config]") {
 
 TEST_CASE("a plugin named by a .so path is relative to the file that names it", "[config]") {
   TempDir dir;
-  fs::create_directories(dir.path / "sub");
+  fs::create_directories(dir.path() / "sub");
   dir.write("base.yaml", example);
   const auto child = dir.write(
       "sub/child.yaml",
@@ -143,12 +143,12 @@ TEST_CASE("a plugin named by a .so path is relative to the file that names it", 
       "  motion_controller: {plugin: pegnav_here.so}\n");
   auto cfg = load_navigator_config(child, {"map_source.plugin=./cli/pegnav_cli.so"});
   REQUIRE(cfg);
-  CHECK(cfg->frontier_policy.plugin == (dir.path / "plugins/pegnav_mine.so").string());
+  CHECK(cfg->frontier_policy.plugin == (dir.path() / "plugins/pegnav_mine.so").string());
   CHECK(cfg->graph_extractor.plugin == "/opt/x/pegnav_abs.so");
-  CHECK(cfg->motion_controller.plugin == (dir.path / "sub/pegnav_here.so").string());
+  CHECK(cfg->motion_controller.plugin == (dir.path() / "sub/pegnav_here.so").string());
   // --set values stay relative to the current directory; plain names are names.
   CHECK(cfg->map_source.plugin == "./cli/pegnav_cli.so");
-  auto named = load_navigator_config(dir.path / "base.yaml");
+  auto named = load_navigator_config(dir.path() / "base.yaml");
   REQUIRE(named);
   CHECK(named->frontier_policy.plugin == "utility");
 }
