@@ -13,22 +13,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct Entry;
+
 /// A YAML tree that remembers where every node was written (yaml-cpp's marks do not survive
 /// merging files).
 struct Node {
   enum class Kind { null, scalar, map, sequence } kind = Kind::null;
   std::string text;
-  std::vector<std::pair<std::string, Node>> entries;  // map, in file order
-  std::vector<Node> items;                            // sequence
+  std::vector<Entry> entries;  // map, in file order
+  std::vector<Node> items;     // sequence
   std::string file;
   int line = 0;
 
-  Node* find(const std::string& key) {
-    for (auto& [k, v] : entries)
-      if (k == key) return &v;
-    return nullptr;
-  }
+  Node* find(const std::string& key);
 };
+
+/// A map entry. Not a std::pair: clang (the fuzz build) cannot instantiate
+/// std::pair<std::string, Node> inside Node.
+struct Entry {
+  std::string first;
+  Node second;
+};
+
+Node* Node::find(const std::string& key) {
+  for (auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
 
 Error bad(const std::string& file, int line, const std::string& msg) {
   return make_error(Errc::invalid_input, where(file, line) + msg);
@@ -64,7 +75,7 @@ Result<Node> convert(const YAML::Node& y, const std::string& file) {
         auto c = convert(kv.second, file);
         if (!c) return c;
         if (c->line == 0) c->line = kv.first.Mark().line + 1;
-        n.entries.emplace_back(key, std::move(*c));
+        n.entries.push_back({key, std::move(*c)});
       }
       break;
   }
@@ -79,7 +90,7 @@ void merge(Node& base, Node over) {
   }
   for (auto& [k, v] : over.entries) {
     if (Node* b = base.find(k)) merge(*b, std::move(v));
-    else base.entries.emplace_back(k, std::move(v));
+    else base.entries.push_back({k, std::move(v)});
   }
   base.file = over.file;
   base.line = over.line;
@@ -152,7 +163,7 @@ Result<void> apply_override(Node& root, const std::string& text) {
                         "--set '" + text + "': '" + part + "' is below a scalar value");
     Node* next = cur->find(part);
     if (!next) {
-      cur->entries.emplace_back(part, Node{});
+      cur->entries.push_back({part, Node{}});
       next = &cur->entries.back().second;
     }
     cur = next;

@@ -158,7 +158,10 @@ template <class P>
 Result<P> parse_params(const ParamBlock& block) {
   P out{};
   const auto fields = P::fields();
-  for (const auto& [key, value] : block.values) {
+  for (const auto& entry : block.values) {
+    // Not a structured binding: lambdas capture those only from clang 16 (the fuzz build).
+    const std::string& key = entry.first;
+    const ParamValue& value = entry.second;
     std::optional<Error> err;
     bool found = false;
     std::apply(
