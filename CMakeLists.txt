@@ -5,6 +5,7 @@ option(PEGNAV_WITH_TORCH "Build the learned policy and the trainer (LibTorch)" O
 option(PEGNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(PEGNAV_BUILD_BENCHMARKS "Build pegnav_bench (Google Benchmark)" ON)
 option(PEGNAV_WERROR "Treat warnings as errors" OFF)
+option(PEGNAV_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +44,9 @@ if(PEGNAV_BUILD_TESTS)
 endif()
 if(PEGNAV_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(PEGNAV_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Everything that loads plugins at run time depends on all of them being built.
