@@ -1,6 +1,7 @@
 // ROS map_server maps: the YAML description and its PGM / PNG image.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -71,7 +72,9 @@ Result<GrayImage> read_pgm(const std::string& bytes, const fs::path& file) {
   img.height = static_cast<int>(*h);
   img.maxval = static_cast<int>(*maxval);
   const std::size_t n = static_cast<std::size_t>(*w) * static_cast<std::size_t>(*h);
-  img.value.resize(n);
+  // The raster's size is checked against the file before it is allocated: a header of a few
+  // bytes must not cost gigabytes (found by tests/fuzz/fuzz_pgm).
+  const std::size_t left = bytes.size() - std::min(tok.pos(), bytes.size());
   if (binary) {
     // Exactly one whitespace byte separates the header from the raster.
     std::size_t p = tok.pos();
@@ -83,10 +86,18 @@ Result<GrayImage> read_pgm(const std::string& bytes, const fs::path& file) {
       return make_error(Errc::invalid_input,
                         name + ": truncated PGM raster: expected " + std::to_string(n * bpp) +
                             " bytes, got " + std::to_string(bytes.size() - p));
+    img.value.resize(n);
     const auto* d = reinterpret_cast<const unsigned char*>(bytes.data() + p);
     for (std::size_t i = 0; i < n; ++i)
       img.value[i] = bpp == 1 ? d[i] : static_cast<std::uint16_t>((d[2 * i] << 8) | d[2 * i + 1]);
   } else {
+    // Each value is a digit or more, and whitespace separates it from the header and the next.
+    if (left < 2 * n)
+      return make_error(Errc::invalid_input,
+                        name + ": truncated P2 raster: " + std::to_string(n) +
+                            " values need at least " + std::to_string(2 * n) + " bytes, got " +
+                            std::to_string(left));
+    img.value.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const auto v = tok.number();
       if (!v)

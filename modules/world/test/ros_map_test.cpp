@@ -201,6 +201,20 @@ TEST_CASE("bad ROS maps name the file and the field", "[world][ros_map]") {
     write_text(dir / "t.pgm", "P5\nfour 3\n255\n");
     CHECK_THAT(read_ros_map(dir / "m.yaml").error().message, Contains("header"));
   }
+  SECTION("a PGM header claiming a raster the file cannot hold") {
+    // Found by tests/fuzz/fuzz_pgm: these headers made the loader allocate the raster (0.5 GB)
+    // before finding the data missing, 12 s per file under ASan.
+    write_text(dir / "m.yaml", yaml("t.pgm"));
+    write_text(dir / "t.pgm", std::string("P5\n100 #cent\n 2622006 03 0 \xe8"));
+    auto g = read_ros_map(dir / "m.yaml");
+    REQUIRE_FALSE(g);
+    CHECK_THAT(g.error().message, Contains("t.pgm") && Contains("truncated PGM raster"));
+    write_text(dir / "t.pgm", "P2\n16384 16384\n255\n0 0 0\n");
+    g = read_ros_map(dir / "m.yaml");
+    REQUIRE_FALSE(g);
+    CHECK_THAT(g.error().message,
+               Contains("t.pgm") && Contains("truncated P2 raster") && Contains("at least"));
+  }
   SECTION("unsupported image") {
     write_text(dir / "x.bmp", "BM....");
     write_text(dir / "m.yaml", yaml("x.bmp"));
