@@ -55,6 +55,19 @@ Result<RgbaImage> decode_png_rgba(const std::string& bytes, const fs::path& file
                                                std::to_string(image.width) + " x " +
                                                std::to_string(image.height));
   }
+  // Deflate packs at most 1032 bytes into one (zlib's technical details) and a row holds a
+  // filter byte and at least a bit per pixel, so a file too small for its raster is truncated
+  // or forged. Refused before the raster is allocated: a 69-byte PNG claiming 16384 x 16384
+  // pixels asked for 1 GiB (found while fuzzing).
+  const std::uint64_t raw_bytes = std::uint64_t{image.height} * (1 + (image.width + 7) / 8);
+  if (std::uint64_t{bytes.size()} * 1032 < raw_bytes) {
+    png_image_free(&image);
+    return make_error(Errc::invalid_input,
+                      name + ": truncated PNG: " + std::to_string(image.width) + " x " +
+                          std::to_string(image.height) + " pixels need at least " +
+                          std::to_string(raw_bytes / 1032) + " bytes of image data, the file has " +
+                          std::to_string(bytes.size()));
+  }
   RgbaImage out;
   out.width = static_cast<int>(image.width);
   out.height = static_cast<int>(image.height);

@@ -240,6 +240,32 @@ TEST_CASE("bad files are refused with the file and the reason", "[world][map_io]
   }
 }
 
+TEST_CASE("a tiny PNG claiming a huge raster is refused before it is allocated",
+          "[world][map_io]") {
+  // 69 bytes: a 16384 x 16384 1-bit gray header (valid CRC) and 100 bytes of deflated data.
+  // libpng accepts the header; decoding used to allocate the 1 GiB RGBA raster first (a minute
+  // and 1.2 GB under ASan) and only then find the data short. Found while fuzzing.
+  static const char forged[] =
+      "\x89\x50\x4e\x47\x0d\x0a\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x52"
+      "\x00\x00\x40\x00\x00\x00\x40\x00\x01\x00\x00\x00\x00\x81\xb3\x2d"
+      "\x29\x00\x00\x00\x0c\x49\x44\x41\x54\x78\x9c\x63\x60\xa0\x3d\x00"
+      "\x00\x00\x64\x00\x01\x86\x64\x3c\x35\x00\x00\x00\x00\x49\x45\x4e"
+      "\x44\xae\x42\x60\x82";
+  TempDir dir;
+  write_text(dir / "forged.png", std::string(forged, sizeof forged - 1));
+  auto s = read_dungeon_png(dir / "forged.png");
+  REQUIRE_FALSE(s);
+  CHECK(s.error().code == Errc::invalid_input);
+  CHECK_THAT(s.error().message, Contains("forged.png") && Contains("16384 x 16384") &&
+                                    Contains("truncated"));
+
+  // The bound is deflate's best ratio: a large uniform image, which compresses well, loads.
+  write_raw_png(dir / "uniform.png", 1024, 1024, 1, std::vector<std::uint8_t>(1024 * 1024, 200));
+  auto u = read_dungeon_png(dir / "uniform.png");
+  REQUIRE(u);
+  CHECK(u->grid.width() == 1024);
+}
+
 TEST_CASE("writing refuses an empty grid and reports unwritable paths", "[world][map_io]") {
   TempDir dir;
   CHECK(write_dungeon_png(dir / "e.png", OccupancyGrid{}, {0, 0}, std::nullopt).error().code ==
