@@ -24,6 +24,10 @@ TEST_CASE("grid with a non-zero origin", "[core][grid]") {
   CHECK(g.at(Point2{-10.001, 3.5}) == Cell::occupied);  // outside is occupied
   CHECK(g.at(Point2{-9.9, 3.1}) == Cell::unknown);
   CHECK(g.extent_x() == Approx(5.0));
+  // Far beyond int's range, or NaN: a cell outside the grid, not an overflow.
+  for (Point2 far : {Point2{1e300, 3.5}, Point2{-9.9, -1e300}, Point2{std::nan(""), 3.5}})
+    CHECK_FALSE(g.contains(g.to_cell(far)));
+  CHECK(g.to_cell({1e300, -1e300}).x > 0);
 }
 
 TEST_CASE("roadmap edges carry their length", "[core][roadmap]") {

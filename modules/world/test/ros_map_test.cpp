@@ -250,10 +250,20 @@ TEST_CASE("a ROS scenario needs a start in free space and a goal", "[world][ros_
   CHECK_THAT(no_goal.error().message, Contains("goal"));
   auto neither = load_ros_map(dir / "m.yaml", std::nullopt, std::nullopt);
   CHECK_THAT(neither.error().message, Contains("start and goal"));
-  for (Point2 bad : {wall_pt, unknown_pt, Point2{100, 100}}) {
+  for (Point2 bad : {wall_pt, unknown_pt, Point2{100, 100}, Point2{1e300, -1e300}}) {
     auto w = load_ros_map(dir / "m.yaml", bad, free_pt);
     REQUIRE_FALSE(w);
     CHECK(w.error().code == Errc::start_occupied);
     CHECK_THAT(w.error().message, Contains("m.yaml"));
+  }
+  SECTION("a start some 10^48 cells from the map is outside it") {
+    // Found by tests/fuzz/fuzz_ros_map: the cell index of such a start overflowed int
+    // (undefined behaviour, which UBSan reports) before the start was found outside the map.
+    write_text(dir / "far.yaml", yaml("m.pgm", "negate: 1\n",
+                                      "[-0.5, -2" + std::string(46, '2') + "0.5, 0.0]"));
+    auto far = load_ros_map(dir / "far.yaml", Point2{0.1, 0.1}, Point2{0.2, 0.2});
+    REQUIRE_FALSE(far);
+    CHECK(far.error().code == Errc::start_occupied);
+    CHECK_THAT(far.error().message, Contains("far.yaml") && Contains("outside the map"));
   }
 }

@@ -52,9 +52,11 @@ class OccupancyGrid {
     if (contains(c)) cells_[index(c)] = v;
   }
 
+  /// A point far outside the grid (or NaN) maps to a cell far outside it too: converting a
+  /// coordinate beyond int's range is undefined behaviour (found by tests/fuzz/fuzz_ros_map).
   CellIndex to_cell(Point2 p) const noexcept {
-    return {static_cast<int>(std::floor((p.x - origin_.x) / resolution_)),
-            static_cast<int>(std::floor((p.y - origin_.y) / resolution_))};
+    return {cell_coordinate((p.x - origin_.x) / resolution_),
+            cell_coordinate((p.y - origin_.y) / resolution_)};
   }
   Point2 center(CellIndex c) const noexcept {
     return {origin_.x + (c.x + 0.5) * resolution_, origin_.y + (c.y + 0.5) * resolution_};
@@ -68,6 +70,13 @@ class OccupancyGrid {
   std::vector<Cell>& cells() noexcept { return cells_; }
 
  private:
+  static int cell_coordinate(double cells) noexcept {
+    constexpr int far = 1 << 30;  // outside every grid: the loaders refuse more than 2^28 cells
+    if (!(cells > -far)) return -far;
+    if (cells >= far) return far;
+    return static_cast<int>(std::floor(cells));
+  }
+
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0.2;
