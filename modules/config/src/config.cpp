@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -96,7 +97,52 @@ void merge(Node& base, Node over) {
   base.line = over.line;
 }
 
+/// The offset of the first byte that is not YAML text (YAML 1.2, 5.1: UTF-8 without control
+/// characters but tab and line breaks), npos when all of it is. yaml-cpp takes other bytes
+/// as they come and prints them back otherwise, so `pegnav config` would print another
+/// config (found by tests/fuzz/fuzz_navigator_config).
+std::size_t not_text_at(std::string_view s) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned c = b[i];
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return i;
+      ++i;
+      continue;
+    }
+    // Lead byte: length and the range of the first continuation byte (no overlong forms,
+    // surrogates or code points beyond U+10FFFF).
+    std::size_t n = 0;              // continuation bytes
+    unsigned lo = 0x80, hi = 0xbf;  // range of the first one
+    if (c >= 0xc2 && c <= 0xdf) {
+      n = 1;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      n = 2;
+      if (c == 0xe0) lo = 0xa0;
+      if (c == 0xed) hi = 0x9f;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      n = 3;
+      if (c == 0xf0) lo = 0x90;
+      if (c == 0xf4) hi = 0x8f;
+    } else {
+      return i;
+    }
+    if (i + n >= s.size() || b[i + 1] < lo || b[i + 1] > hi) return i;
+    for (std::size_t k = 2; k <= n; ++k)
+      if (b[i + k] < 0x80 || b[i + k] > 0xbf) return i;
+    if (c == 0xc2 && b[i + 1] < 0xa0 && b[i + 1] != 0x85) return i;  // C1 controls but NEL
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
 Result<Node> parse_text(std::string_view text, const std::string& file) {
+  if (const auto at = not_text_at(text); at != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    return bad(
+        file, static_cast<int>(line),
+        "not YAML text: byte " + std::to_string(at) + " is not UTF-8 or a control character");
+  }
   YAML::Node y;
   try {
     y = YAML::Load(std::string(text));
@@ -144,6 +190,9 @@ Result<Node> resolve_extends(Node root, const fs::path& dir, std::vector<fs::pat
 }
 
 Result<void> apply_override(Node& root, const std::string& text) {
+  if (not_text_at(text) != std::string_view::npos)
+    return make_error(Errc::invalid_input,
+                      "--set: not text (a byte that is not UTF-8 or a control character)");
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     return make_error(Errc::invalid_input,

@@ -88,6 +88,28 @@ TEST_CASE("malformed input is refused with file and line", "[config]") {
   expect(example, "replaces a whole block", {"frontier_policy=utility"});
 }
 
+TEST_CASE("bytes that are not YAML text are refused with file and line", "[config]") {
+  // Found by tests/fuzz/fuzz_navigator_config: yaml-cpp read invalid UTF-8 and control bytes
+  // as they came and `to_yaml` printed them back as another config.
+  for (const std::string bad : {"\xe9t\xe9", "\x02", "\xc2\x80", "\xed\xa0\x80", "\xf4\x90\x80\x80",
+                                "\x7f", "\xe2\x82"}) {
+    INFO(bad);
+    auto cfg = parse_navigator_config("navigator:\n  fidelity: " + bad + "\n", "bad.yaml");
+    REQUIRE_FALSE(cfg);
+    CHECK_THAT(cfg.error().message, Catch::Contains("bad.yaml:2: not YAML text"));
+    auto set = parse_navigator_config(example, "ok.yaml", {"fidelity=" + bad});
+    REQUIRE_FALSE(set);
+    CHECK_THAT(set.error().message, Catch::StartsWith("--set: not text"));
+  }
+  // UTF-8 is text: accents, CJK, emoji, and tabs and CRLF line ends.
+  auto ok = parse_navigator_config(
+      "navigator:\r\n  fidelity: kinematic\t# \xc3\xa9t\xc3\xa9 \xe5\x9c\xb0\xe5\x9b\xb3 "
+      "\xf0\x9f\x97\xba\r\n",
+      "ok.yaml");
+  REQUIRE(ok);
+  CHECK(ok->navigator.values.at("fidelity").text == "kinematic");
+}
+
 TEST_CASE("extends merges a base file, the child wins", "[config]") {
   TempDir dir;
   dir.write("base.yaml", example);
