@@ -1,6 +1,6 @@
 // Navigator configurations (config/config.hpp: load_navigator_config): the input is the
 // config file, the base it may extend (written as base.yaml) and `--set` overrides, separated
-// by NUL bytes. A config that loads must print (to_yaml) as a config that loads.
+// by NUL bytes. A config that loads must print (to_yaml) as a config that loads the same.
 #include <cstdint>
 #include <string>
 
@@ -26,7 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string printed = to_yaml(*cfg);
   auto again = parse_navigator_config(printed, file.string());
   fuzz::check(bool(again), "the printed config loads", again ? printed : again.error().message);
-  // Not checked: that it prints the same again. yaml-cpp's emitter does not round-trip keys
-  // holding lone carriage returns (docs/reliability.md, open findings).
+  fuzz::check(to_yaml(*again) == printed, "the printed config prints the same", printed);
   return 0;
 }

@@ -98,7 +98,7 @@ void merge(Node& base, Node over) {
 }
 
 /// The offset of the first byte that is not YAML text (YAML 1.2, 5.1: UTF-8 without control
-/// characters but tab and line breaks), npos when all of it is. yaml-cpp takes other bytes
+/// characters but tab and line breaks, here LF and CRLF), npos when all of it is. yaml-cpp takes other bytes
 /// as they come and prints them back otherwise, so `pegnav config` would print another
 /// config (found by tests/fuzz/fuzz_navigator_config).
 std::size_t not_text_at(std::string_view s) {
@@ -107,6 +107,8 @@ std::size_t not_text_at(std::string_view s) {
     const unsigned c = b[i];
     if (c < 0x80) {
       if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return i;
+      // A lone carriage return is a line break to YAML but not to yaml-cpp's emitter.
+      if (c == '\r' && (i + 1 == s.size() || s[i + 1] != '\n')) return i;
       ++i;
       continue;
     }

@@ -89,10 +89,10 @@ TEST_CASE("malformed input is refused with file and line", "[config]") {
 }
 
 TEST_CASE("bytes that are not YAML text are refused with file and line", "[config]") {
-  // Found by tests/fuzz/fuzz_navigator_config: yaml-cpp read invalid UTF-8 and control bytes
-  // as they came and `to_yaml` printed them back as another config.
+  // Found by tests/fuzz/fuzz_navigator_config: yaml-cpp read invalid UTF-8, control bytes and
+  // lone carriage returns as they came and `to_yaml` printed them back as another config.
   for (const std::string bad : {"\xe9t\xe9", "\x02", "\xc2\x80", "\xed\xa0\x80", "\xf4\x90\x80\x80",
-                                "\x7f", "\xe2\x82"}) {
+                                "\x7f", "\xe2\x82", "x\ry"}) {
     INFO(bad);
     auto cfg = parse_navigator_config("navigator:\n  fidelity: " + bad + "\n", "bad.yaml");
     REQUIRE_FALSE(cfg);
