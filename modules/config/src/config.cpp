@@ -46,6 +46,16 @@ Error bad(const std::string& file, int line, const std::string& msg) {
   return make_error(Errc::invalid_input, where(file, line) + msg);
 }
 
+/// Keys are names (blocks, plugins' parameters): yaml-cpp's emitter cannot print every
+/// string as a key that reads back (found by tests/fuzz/fuzz_navigator_config).
+constexpr const char* key_rule = "a key holds only letters, digits, '_' and '-'";
+bool is_key(std::string_view k) {
+  return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+}
+
 Result<Node> convert(const YAML::Node& y, const std::string& file) {
   Node n;
   n.file = file;
@@ -71,6 +81,8 @@ Result<Node> convert(const YAML::Node& y, const std::string& file) {
         if (!kv.first.IsScalar())
           return bad(file, kv.first.Mark().line + 1, "map keys must be plain strings");
         const std::string key = kv.first.Scalar();
+        if (!is_key(key))
+          return bad(file, kv.first.Mark().line + 1, "key '" + key + "': " + key_rule);
         for (const auto& [k, _] : n.entries)
           if (k == key) return bad(file, kv.first.Mark().line + 1, "duplicate key '" + key + "'");
         auto c = convert(kv.second, file);
@@ -208,6 +220,8 @@ Result<void> apply_override(Node& root, const std::string& text) {
     const auto dot = rest.find('.');
     const std::string part(rest.substr(0, dot));
     if (part.empty()) return make_error(Errc::invalid_input, "--set '" + text + "': empty key");
+    if (!is_key(part))
+      return make_error(Errc::invalid_input, "--set '" + text + "': " + key_rule);
     if (cur->kind == Node::Kind::null) cur->kind = Node::Kind::map;
     if (cur->kind != Node::Kind::map)
       return make_error(Errc::invalid_input,

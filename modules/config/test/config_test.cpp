@@ -101,6 +101,13 @@ TEST_CASE("bytes that are not YAML text are refused with file and line", "[confi
     REQUIRE_FALSE(set);
     CHECK_THAT(set.error().message, Catch::StartsWith("--set: not text"));
   }
+  // Keys are names; a --set key path too.
+  auto key = parse_navigator_config("navigator:\n  \"n: :x\": 1\n", "bad.yaml");
+  REQUIRE_FALSE(key);
+  CHECK_THAT(key.error().message, Catch::Contains("bad.yaml:2: key 'n: :x'"));
+  auto set_key = parse_navigator_config(example, "ok.yaml", {"frontier_policy.a\nb: c=1"});
+  REQUIRE_FALSE(set_key);
+  CHECK_THAT(set_key.error().message, Catch::Contains("a key holds only letters"));
   // UTF-8 is text: accents, CJK, emoji, and tabs and CRLF line ends.
   auto ok = parse_navigator_config(
       "navigator:\r\n  fidelity: kinematic\t# \xc3\xa9t\xc3\xa9 \xe5\x9c\xb0\xe5\x9b\xb3 "
