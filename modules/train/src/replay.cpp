@@ -49,6 +49,7 @@ class Reader {
   template <class T>
   bool get_array(T* out, std::size_t n) {
     if (n > left() / sizeof(T)) return false;
+    if (n == 0) return true;  // `out` may be null (an empty vector): memcpy must not see it
     std::memcpy(out, p_, n * sizeof(T));
     p_ += n * sizeof(T);
     return true;

@@ -142,6 +142,26 @@ TEST_CASE("replay files of version 1 (without oracle costs) still load", "[train
   }
 }
 
+TEST_CASE("empty arrays in a replay file read without touching a null pointer",
+          "[train][replay]") {
+  // Found by tests/fuzz/fuzz_replay: reading a zero-length array (no oracle costs, no graphs)
+  // passed the empty vector's null data() to memcpy, undefined behaviour UBSan reports.
+  TempFile f;
+  REQUIRE(ReplayBuffer(4).save(f.path).ok());
+  auto empty = ReplayBuffer::load(f.path, 4);
+  REQUIRE(empty.ok());
+  CHECK(empty->size() == 0);
+
+  ReplayBuffer r(4);
+  for (auto& t : episode(1, 0.4f)) r.push(t);  // one transition, no oracle costs
+  REQUIRE(r.in_order()[0]->oracle_cost.empty());
+  REQUIRE(r.save(f.path).ok());
+  auto back = ReplayBuffer::load(f.path, 4);
+  REQUIRE(back.ok());
+  REQUIRE(back->size() == 1);
+  CHECK(back->in_order()[0]->oracle_cost.empty());
+}
+
 TEST_CASE("corrupt replay files are refused with the file named", "[train][replay]") {
   TempFile f;
   ReplayBuffer r(8);
