@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -13,25 +14,46 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct Entry;
+
 /// A YAML tree that remembers where every node was written (yaml-cpp's marks do not survive
 /// merging files).
 struct Node {
   enum class Kind { null, scalar, map, sequence } kind = Kind::null;
   std::string text;
-  std::vector<std::pair<std::string, Node>> entries;  // map, in file order
-  std::vector<Node> items;                            // sequence
+  std::vector<Entry> entries;  // map, in file order
+  std::vector<Node> items;     // sequence
   std::string file;
   int line = 0;
 
-  Node* find(const std::string& key) {
-    for (auto& [k, v] : entries)
-      if (k == key) return &v;
-    return nullptr;
-  }
+  Node* find(const std::string& key);
 };
+
+/// A map entry. Not a std::pair: clang (the fuzz build) cannot instantiate
+/// std::pair<std::string, Node> inside Node.
+struct Entry {
+  std::string first;
+  Node second;
+};
+
+Node* Node::find(const std::string& key) {
+  for (auto& [k, v] : entries)
+    if (k == key) return &v;
+  return nullptr;
+}
 
 Error bad(const std::string& file, int line, const std::string& msg) {
   return make_error(Errc::invalid_input, where(file, line) + msg);
+}
+
+/// Keys are names (blocks, plugins' parameters): yaml-cpp's emitter cannot print every
+/// string as a key that reads back (found by tests/fuzz/fuzz_navigator_config).
+constexpr const char* key_rule = "a key holds only letters, digits, '_' and '-'";
+bool is_key(std::string_view k) {
+  return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
 }
 
 Result<Node> convert(const YAML::Node& y, const std::string& file) {
@@ -59,12 +81,14 @@ Result<Node> convert(const YAML::Node& y, const std::string& file) {
         if (!kv.first.IsScalar())
           return bad(file, kv.first.Mark().line + 1, "map keys must be plain strings");
         const std::string key = kv.first.Scalar();
+        if (!is_key(key))
+          return bad(file, kv.first.Mark().line + 1, "key '" + key + "': " + key_rule);
         for (const auto& [k, _] : n.entries)
           if (k == key) return bad(file, kv.first.Mark().line + 1, "duplicate key '" + key + "'");
         auto c = convert(kv.second, file);
         if (!c) return c;
         if (c->line == 0) c->line = kv.first.Mark().line + 1;
-        n.entries.emplace_back(key, std::move(*c));
+        n.entries.push_back({key, std::move(*c)});
       }
       break;
   }
@@ -79,13 +103,60 @@ void merge(Node& base, Node over) {
   }
   for (auto& [k, v] : over.entries) {
     if (Node* b = base.find(k)) merge(*b, std::move(v));
-    else base.entries.emplace_back(k, std::move(v));
+    else base.entries.push_back({k, std::move(v)});
   }
   base.file = over.file;
   base.line = over.line;
 }
 
+/// The offset of the first byte that is not YAML text (YAML 1.2, 5.1: UTF-8 without control
+/// characters but tab and line breaks, here LF and CRLF), npos when all of it is. yaml-cpp takes other bytes
+/// as they come and prints them back otherwise, so `pegnav config` would print another
+/// config (found by tests/fuzz/fuzz_navigator_config).
+std::size_t not_text_at(std::string_view s) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned c = b[i];
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return i;
+      // A lone carriage return is a line break to YAML but not to yaml-cpp's emitter.
+      if (c == '\r' && (i + 1 == s.size() || s[i + 1] != '\n')) return i;
+      ++i;
+      continue;
+    }
+    // Lead byte: length and the range of the first continuation byte (no overlong forms,
+    // surrogates or code points beyond U+10FFFF).
+    std::size_t n = 0;              // continuation bytes
+    unsigned lo = 0x80, hi = 0xbf;  // range of the first one
+    if (c >= 0xc2 && c <= 0xdf) {
+      n = 1;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      n = 2;
+      if (c == 0xe0) lo = 0xa0;
+      if (c == 0xed) hi = 0x9f;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      n = 3;
+      if (c == 0xf0) lo = 0x90;
+      if (c == 0xf4) hi = 0x8f;
+    } else {
+      return i;
+    }
+    if (i + n >= s.size() || b[i + 1] < lo || b[i + 1] > hi) return i;
+    for (std::size_t k = 2; k <= n; ++k)
+      if (b[i + k] < 0x80 || b[i + k] > 0xbf) return i;
+    if (c == 0xc2 && b[i + 1] < 0xa0 && b[i + 1] != 0x85) return i;  // C1 controls but NEL
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
 Result<Node> parse_text(std::string_view text, const std::string& file) {
+  if (const auto at = not_text_at(text); at != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    return bad(
+        file, static_cast<int>(line),
+        "not YAML text: byte " + std::to_string(at) + " is not UTF-8 or a control character");
+  }
   YAML::Node y;
   try {
     y = YAML::Load(std::string(text));
@@ -133,6 +204,9 @@ Result<Node> resolve_extends(Node root, const fs::path& dir, std::vector<fs::pat
 }
 
 Result<void> apply_override(Node& root, const std::string& text) {
+  if (not_text_at(text) != std::string_view::npos)
+    return make_error(Errc::invalid_input,
+                      "--set: not text (a byte that is not UTF-8 or a control character)");
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     return make_error(Errc::invalid_input,
@@ -146,13 +220,15 @@ Result<void> apply_override(Node& root, const std::string& text) {
     const auto dot = rest.find('.');
     const std::string part(rest.substr(0, dot));
     if (part.empty()) return make_error(Errc::invalid_input, "--set '" + text + "': empty key");
+    if (!is_key(part))
+      return make_error(Errc::invalid_input, "--set '" + text + "': " + key_rule);
     if (cur->kind == Node::Kind::null) cur->kind = Node::Kind::map;
     if (cur->kind != Node::Kind::map)
       return make_error(Errc::invalid_input,
                         "--set '" + text + "': '" + part + "' is below a scalar value");
     Node* next = cur->find(part);
     if (!next) {
-      cur->entries.emplace_back(part, Node{});
+      cur->entries.push_back({part, Node{}});
       next = &cur->entries.back().second;
     }
     cur = next;
