@@ -25,7 +25,7 @@ YAML
 # command recorded in summary.* is the same.
 mkdir -p "$tmp/whole" "$tmp/killed"
 cp "$tmp/greedy.yaml" "$tmp/whole/" && cp "$tmp/greedy.yaml" "$tmp/killed/"
-args=(eval --config greedy.yaml --difficulty easy --episodes 10 --seed 21 --jobs 2 --trajectories
+args=(eval --config greedy.yaml --difficulty easy --episodes 30 --seed 21 --jobs 1 --trajectories
       --set fidelity=waypoint --set motion_controller.plugin=waypoint --out out)
 
 start=$(date +%s%N)
@@ -42,8 +42,8 @@ for attempt in $(seq 15); do
   [ "$kills" -ge 5 ] && break
   "$pegnav" "${args[@]}" "${resume[@]}" > log 2>&1 &
   pid=$!
-  sleep "$(awk -v r=$RANDOM -v ms="$whole_ms" -v left=$((10 - rows)) \
-             'BEGIN { printf "%.3f", (20 + (r % 100) * ms * left / 1000) / 1000 }')"
+  sleep "$(awk -v r=$RANDOM -v ms="$whole_ms" -v left=$((30 - rows)) \
+             'BEGIN { printf "%.3f", (20 + (r % 100) * ms * left / 3000) / 1000 }')"
   killed=0
   if kill -KILL "$pid" 2> /dev/null; then killed=1; fi
   wait "$pid" 2> /dev/null
@@ -54,7 +54,7 @@ for attempt in $(seq 15); do
     # Complete lines so far (the last one may be torn) must all be in the final file.
     head -n -1 out/episodes.csv | tail -n +2 >> seen_lines
   fi
-  if [ "$killed" -eq 1 ] && [ "$rows" -lt 10 ]; then kills=$((kills + 1)); fi
+  if [ "$killed" -eq 1 ] && [ "$rows" -lt 30 ]; then kills=$((kills + 1)); fi
   echo "try $attempt: killed $killed, $rows lines in episodes.csv"
 done
 "$pegnav" "${args[@]}" --resume > log 2>&1 || { echo "FAIL: the last resume"; cat log; exit 1; }
@@ -65,7 +65,7 @@ check "fewer than 3 kills landed in the middle of a run (the test proves too lit
 stable_csv() { cut -d, -f1-17,20- "$1"; }  # the test's maps and labels hold no comma
 stable_md() { awk -F'|' -v OFS='|' 'NF == 10 { $7 = "" } { print }' "$1"; }
 check "episodes.csv differs" diff <(stable_csv whole/out/episodes.csv) <(stable_csv killed/out/episodes.csv)
-check "episodes.csv has not 10 rows" [ "$(wc -l < killed/out/episodes.csv)" -eq 11 ]
+check "episodes.csv has not 30 rows" [ "$(wc -l < killed/out/episodes.csv)" -eq 31 ]
 check "summary.json differs" diff <(grep -v '"decision_ms"' whole/out/summary.json) <(grep -v '"decision_ms"' killed/out/summary.json)
 check "summary.md differs" diff <(stable_md whole/out/summary.md) <(stable_md killed/out/summary.md)
 check "trajectories differ" diff -r whole/out/trajectories killed/out/trajectories

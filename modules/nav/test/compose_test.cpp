@@ -113,7 +113,10 @@ TEST_CASE("the global planner defaults to roadmap_lazy_astar, a renamed plugin k
   REQUIRE(p);
   CHECK(p->global_planner);
   CHECK(p->global_planner_info.name == "roadmap_lazy_astar");
-  auto old = compose_text(good, {"fidelity=kinematic", "motion_controller.plugin=roadmap_astar"});
+  auto old = compose_text("navigator:\n  map_source: {plugin: test_room}\n"
+                          "  graph_extractor: {plugin: test_star}\n"
+                          "  frontier_policy: {plugin: nearest_to_goal}\n"
+                          "  motion_controller: {plugin: roadmap_astar, replan_steps: 10}\n");
   REQUIRE(old);
   CHECK(old->motion_controller_info.name == "carrot_dwa");
 }
