@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "nearest_to_goal/nearest_to_goal.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 #include "pegnav/plugin/registry.hpp"
 
 namespace {

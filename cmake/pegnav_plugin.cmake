@@ -4,14 +4,14 @@
 # pegnav_<name>.so. The registration file writes PEGNAV_PLUGIN(Type); name, version and kind
 # come from the manifest, and the kind is checked against the concept the type models.
 # BACKEND: the heavy half of a plugin whose registered .so loads it on first use
-# (core/plugin_backend.hpp); it goes to lib/pegnav/backends, which the registry never scans.
+# (plugin/backend.hpp); it goes to lib/pegnav/backends, which the registry never scans.
 # TEST_ONLY: built into lib/pegnav/test_plugins, which nothing scans by default; never installed.
 # NO_INSTALL: built with the others but not installed (the test suite's well-behaved plugins).
 #
 # This file is installed with the package: after find_package(pegnav) the same function builds
 # a plugin outside this repository, into <build>/lib/pegnav/plugins (install:
-# <prefix>/lib/pegnav/plugins), against the imported pegnav::core. It uses no path of pegnav's
-# source or build tree: PEGNAV_PLUGIN_DIR is set only inside pegnav's own build.
+# <prefix>/lib/pegnav/plugins), against the imported pegnav::plugin (the ABI headers). It uses
+# no path of pegnav's source or build tree: PEGNAV_PLUGIN_DIR is set only inside pegnav's own build.
 function(pegnav_add_plugin)
   cmake_parse_arguments(P "TEST_ONLY;BACKEND;NO_INSTALL" "OUTPUT_DIR;MANIFEST" "SOURCES;DEPS"
                         ${ARGN})
@@ -43,7 +43,7 @@ function(pegnav_add_plugin)
     set(t pegnav_backend_${m_name})
   endif()
   add_library(${t} MODULE ${P_SOURCES})
-  target_link_libraries(${t} PRIVATE pegnav::core ${P_DEPS})
+  target_link_libraries(${t} PRIVATE pegnav::plugin ${P_DEPS})
   target_compile_definitions(${t} PRIVATE
     PEGNAV_PLUGIN_NAME="${m_name}" PEGNAV_PLUGIN_VERSION="${m_version}"
     PEGNAV_PLUGIN_KIND=${m_kind})

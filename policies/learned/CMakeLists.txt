@@ -9,7 +9,7 @@ target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic torch PRIVATE ${CMAKE_DL_LIBS})
 pegnav_warnings(pegnav_learned)
 
-# Two halves (core/plugin_backend.hpp): the registered plugin (plugin_registered.cpp) has no
+# Two halves (plugin/backend.hpp): the registered plugin (plugin_registered.cpp) has no
 # LibTorch, so commands that never create the learned policy do not load it; the backend
 # (plugin_backend.cpp) is loaded on first use.
 pegnav_add_plugin(SOURCES plugin_backend.cpp DEPS pegnav_learned BACKEND)

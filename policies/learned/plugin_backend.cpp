@@ -3,6 +3,6 @@
 // loads it when the first instance is created.
 #include "learned/learned_policy.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::policies::LearnedPolicy);

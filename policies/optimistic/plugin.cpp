@@ -1,5 +1,5 @@
 #include "optimistic/optimistic.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::policies::Optimistic);

@@ -1,5 +1,5 @@
 #include "oracle/oracle.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::policies::Oracle);

@@ -1,5 +1,5 @@
 #include "random/random_policy.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::policies::RandomPolicy);

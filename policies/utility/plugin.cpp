@@ -1,5 +1,5 @@
 #include "utility/utility.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::policies::Utility);

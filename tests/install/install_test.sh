@@ -47,7 +47,7 @@ if ! "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; th
 fi
 
 # --- The installed tree.
-for f in bin/pegnav include/pegnav/core/plugin.hpp include/pegnav/nav/compose.hpp \
+for f in bin/pegnav include/pegnav/plugin/plugin.hpp include/pegnav/nav/compose.hpp \
          include/pegnav/plugin/registry.hpp include/pegnav/config/config.hpp \
          lib/cmake/pegnav/pegnavConfig.cmake lib/cmake/pegnav/pegnavConfigVersion.cmake \
          lib/cmake/pegnav/pegnavTargets.cmake lib/cmake/pegnav/pegnav_plugin.cmake \

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 
 using namespace pegnav;
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "dungeon_generator/dungeon_generator.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 
 using namespace pegnav;
 using pegnav::map_sources::DungeonGenerator;

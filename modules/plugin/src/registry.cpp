@@ -11,8 +11,8 @@
 #include <mutex>
 #include <system_error>
 
-#include "pegnav/core/layout.hpp"
-#include "pegnav/core/plugin_abi.hpp"
+#include "pegnav/plugin/layout.hpp"
+#include "pegnav/plugin/abi.hpp"
 #include "pegnav/core/version.hpp"
 
 namespace pegnav {

@@ -9,7 +9,7 @@
 #include "full_roadmap/full_roadmap.hpp"
 #include "isolated_frontiers/isolated_frontiers.hpp"
 #include "path_extended/path_extended.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 #include "pegnav/roadmap/planning.hpp"
 #include "roadmap_worlds.hpp"
 #include "trajectory_graph/trajectory_graph.hpp"

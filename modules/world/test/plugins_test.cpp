@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "dungeon_png/dungeon_png.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 #include "pegnav/world/geodesic.hpp"
 #include "ros_map/ros_map.hpp"
 #include "test_util.hpp"

@@ -1,5 +1,5 @@
 #include "roadmap_lazy_astar/roadmap_lazy_astar.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::planning::RoadmapLazyAstar);

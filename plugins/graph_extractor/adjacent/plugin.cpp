@@ -1,5 +1,5 @@
 #include "adjacent/adjacent.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::Adjacent);

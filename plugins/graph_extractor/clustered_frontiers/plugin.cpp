@@ -1,5 +1,5 @@
 #include "clustered_frontiers/clustered_frontiers.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::ClusteredFrontiers);

@@ -1,5 +1,5 @@
 #include "full_roadmap/full_roadmap.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::FullRoadmap);

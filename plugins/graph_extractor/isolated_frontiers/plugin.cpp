@@ -1,5 +1,5 @@
 #include "isolated_frontiers/isolated_frontiers.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::IsolatedFrontiers);

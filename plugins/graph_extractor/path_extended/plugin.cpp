@@ -1,5 +1,5 @@
 #include "path_extended/path_extended.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::PathExtended);

@@ -1,5 +1,5 @@
 #include "trajectory_graph/trajectory_graph.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::extractors::TrajectoryGraph);

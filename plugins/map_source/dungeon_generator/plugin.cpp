@@ -1,5 +1,5 @@
 #include "dungeon_generator/dungeon_generator.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::map_sources::DungeonGenerator);

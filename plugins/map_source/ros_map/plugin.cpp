@@ -1,5 +1,5 @@
 #include "ros_map/ros_map.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::map_sources::RosMap);

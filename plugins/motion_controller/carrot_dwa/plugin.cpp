@@ -1,5 +1,5 @@
 #include "carrot_dwa/carrot_dwa.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::control::CarrotDwa);

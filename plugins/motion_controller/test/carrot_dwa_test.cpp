@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 #include "pegnav/sim/robot.hpp"
 #include "carrot_dwa/carrot_dwa.hpp"
 #include "test_worlds.hpp"

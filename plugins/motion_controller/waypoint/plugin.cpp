@@ -1,5 +1,5 @@
 #include "waypoint/waypoint.hpp"
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 PEGNAV_PLUGIN(pegnav::control::Waypoint);

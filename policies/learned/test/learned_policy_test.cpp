@@ -6,7 +6,7 @@
 #include "random_graphs.hpp"
 #include "learned/learned_policy.hpp"
 #include "learned/network.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/core/runtime.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.
 #include <catch2/catch.hpp>

@@ -3,7 +3,7 @@ foreach(variant no_entry:0 bad_abi:1 bad_layout:2 newer_minor:3)
   list(GET parts 0 name)
   list(GET parts 1 code)
   add_library(pegnav_broken_${name} MODULE entries.cpp)
-  target_link_libraries(pegnav_broken_${name} PRIVATE pegnav::core)
+  target_link_libraries(pegnav_broken_${name} PRIVATE pegnav::plugin)
   target_compile_definitions(pegnav_broken_${name} PRIVATE BROKEN_KIND=${code})
   set_target_properties(pegnav_broken_${name} PROPERTIES PREFIX "pegnav_" OUTPUT_NAME ${name}
     LIBRARY_OUTPUT_DIRECTORY ${PEGNAV_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)

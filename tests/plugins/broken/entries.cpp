@@ -1,6 +1,6 @@
 // Shared objects that must be refused before anything in them is called. BROKEN_KIND selects
 // which entry this translation unit defines.
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 struct Dummy {

@@ -2,7 +2,7 @@
 // while reporting `following` (`fault: never_arrives`).
 #include <limits>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

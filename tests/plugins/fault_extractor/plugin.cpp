@@ -2,7 +2,7 @@
 // navigator must refuse the input (validate) and end the episode with the reason.
 #include <limits>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

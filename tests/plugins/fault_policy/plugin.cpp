@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

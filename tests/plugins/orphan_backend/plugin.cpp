@@ -1,7 +1,7 @@
-// Broken on purpose: the light half of a split plugin (core/plugin_backend.hpp) whose backend
+// Broken on purpose: the light half of a split plugin (plugin/backend.hpp) whose backend
 // lib/pegnav/backends/pegnav_orphan_backend.so does not exist. Loading and listing it work;
 // creating an instance must fail with a message naming the missing backend.
-#include "pegnav/core/plugin_backend.hpp"
+#include "pegnav/plugin/backend.hpp"
 
 namespace {
 

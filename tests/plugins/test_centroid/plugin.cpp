@@ -1,6 +1,6 @@
 // One synthetic action node at the centroid of the frontier nodes: an extractor whose actions are
 // not roadmap vertices (no `roadmap_actions`), for the compose checks.
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // An empty walled rectangle: the smallest map source, for tests of the plugin machinery.
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

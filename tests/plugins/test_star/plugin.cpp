@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

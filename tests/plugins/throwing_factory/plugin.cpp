@@ -2,7 +2,7 @@
 // an error message instead of letting the exception cross the dlopen boundary.
 #include <stdexcept>
 
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace {
 

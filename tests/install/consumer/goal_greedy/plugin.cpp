@@ -3,7 +3,7 @@
 
 #include "pegnav/core/frontier_policy.hpp"
 #include "pegnav/core/params.hpp"
-#include "pegnav/core/plugin.hpp"
+#include "pegnav/plugin/plugin.hpp"
 
 namespace consumer {
 

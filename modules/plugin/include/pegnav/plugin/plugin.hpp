@@ -4,84 +4,21 @@
 ///   PEGNAV_PLUGIN(my_ns::MyPolicy);
 ///
 /// The kind is deduced from the concept the type models; capabilities come from
-/// `MyPolicy::capabilities`. The same adapters serve static (in-process) use through
-/// `make_runtime<P>(params)`.
+/// `MyPolicy::capabilities`. The entry's factory is core/runtime.hpp's `make_runtime<P>`, the
+/// same adapter an in-process user gets.
 
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
 
-#include "pegnav/core/frontier_policy.hpp"
-#include "pegnav/core/global_planner.hpp"
-#include "pegnav/core/graph_extractor.hpp"
-#include "pegnav/core/layout.hpp"
-#include "pegnav/core/map_source.hpp"
-#include "pegnav/core/motion_controller.hpp"
 #include "pegnav/core/params.hpp"
-#include "pegnav/core/plugin_abi.hpp"
+#include "pegnav/core/runtime.hpp"
+#include "pegnav/plugin/abi.hpp"
+#include "pegnav/plugin/layout.hpp"
 
 namespace pegnav {
 PEGNAV_ABI_NAMESPACE_BEGIN
-
-template <class>
-inline constexpr bool always_false = false;
-
-/// Runtime interface and adapter for a model of one of the five concepts.
-template <class T>
-struct extension_traits {
-  static_assert(always_false<T>, "type models none of the pegnav extension concepts");
-};
-template <class T>
-  requires MapSource<T>
-struct extension_traits<T> {
-  using interface = MapSourceInterface;
-  using adapter = MapSourceAdapter<T>;
-};
-template <class T>
-  requires GraphExtractor<T>
-struct extension_traits<T> {
-  using interface = GraphExtractorInterface;
-  using adapter = GraphExtractorAdapter<T>;
-};
-template <class T>
-  requires FrontierPolicy<T>
-struct extension_traits<T> {
-  using interface = FrontierPolicyInterface;
-  using adapter = FrontierPolicyAdapter<T>;
-};
-template <class T>
-  requires MotionController<T>
-struct extension_traits<T> {
-  using interface = MotionControllerInterface;
-  using adapter = MotionControllerAdapter<T>;
-};
-
-template <class T>
-  requires GlobalPlanner<T>
-struct extension_traits<T> {
-  using interface = GlobalPlannerInterface;
-  using adapter = GlobalPlannerAdapter<T>;
-};
-
-template <class T>
-constexpr PluginKind kind_of() {
-  return extension_traits<T>::interface::kind;
-}
-
-/// Builds the runtime object of a model from a parameter block (in-process use, and what the
-/// dlopen factory calls).
-template <class T>
-Result<std::unique_ptr<typename extension_traits<T>::interface>> make_runtime(
-    const ParamBlock& block) {
-  using I = typename extension_traits<T>::interface;
-  return guarded([&]() -> Result<std::unique_ptr<I>> {
-    auto params = parse_params<typename T::Params>(block);
-    if (!params) return std::move(params).error();
-    return std::unique_ptr<I>(
-        std::make_unique<typename extension_traits<T>::adapter>(T(*params)));
-  });
-}
 
 namespace detail {
 inline void write_error(char* buf, size_t size, const std::string& msg) {
@@ -144,7 +81,7 @@ PEGNAV_ABI_NAMESPACE_END
   PEGNAV_PLUGIN_ENTRY(Type, Name, Version, &::pegnav::detail::plugin_create<Type>,            \
                       &::pegnav::detail::plugin_destroy<Type>)
 
-/// The entry symbol itself, with the given factory pair (core/plugin_backend.hpp passes one
+/// The entry symbol itself, with the given factory pair (plugin/backend.hpp passes one
 /// that forwards to a backend).
 #define PEGNAV_PLUGIN_ENTRY(Type, Name, Version, Create, Destroy)                           \
   static_assert(sizeof(Name) > 1, "plugin name must not be empty");                          \

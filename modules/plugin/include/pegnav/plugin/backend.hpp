@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <string>
 
-#include "pegnav/core/plugin.hpp"
-#include "pegnav/core/plugin_abi.hpp"
+#include "pegnav/plugin/plugin.hpp"
+#include "pegnav/plugin/abi.hpp"
 
 namespace pegnav::detail {
 
