@@ -24,6 +24,7 @@ void add_config_command(CLI::App& app, Common& common, Action& action) {
       auto pipeline = compose(*cfg, reg, {.require_map_source = false});
       if (!pipeline) return fail(pipeline.error());
       fmt::print("{}", to_yaml(*cfg));
+      for (const auto& n : pipeline->notes) fmt::print(stderr, "pegnav: note: {}\n", n);
       fmt::print(stderr, "pegnav: {}: ok\n", o->config);
       return 0;
     };

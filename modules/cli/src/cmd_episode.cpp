@@ -59,6 +59,7 @@ int run_command(const Common& common, const RunOpts& o) {
   const Registry reg = load_registry(common);
   auto pipeline = compose(*cfg, reg);
   if (!pipeline) return fail(pipeline.error());
+  for (const auto& n : pipeline->notes) fmt::print(stderr, "pegnav: note: {}\n", n);
 
   EpisodeRequest req;
   req.seed = o.seed;

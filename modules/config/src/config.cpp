@@ -268,6 +268,7 @@ Result<ParamBlock> to_block(const Node& n, const std::string& path, bool plugin_
       return bad(v.file, v.line, path + "." + k + ": expected a scalar value");
     if (plugin_block && k == "plugin") {
       b.plugin = plugin_value(v);
+      b.plugin_file = v.file;
       continue;
     }
     b.values[k] = ParamValue{v.text, v.file, v.line};

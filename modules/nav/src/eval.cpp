@@ -14,7 +14,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "files.hpp"
+#include "pegnav/nav/files.hpp"
 
 namespace pegnav {
 
@@ -113,7 +113,9 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
     auto cfg = eval_config(c, o);
     if (!cfg) return std::move(cfg).error();
     // Compose once up front so that bad configs fail before any episode runs.
-    if (auto p = compose(*cfg, registry); !p) return std::move(p).error();
+    auto p = compose(*cfg, registry);
+    if (!p) return std::move(p).error();
+    for (const auto& note : p->notes) fmt::print(stderr, "pegnav: note: {}\n", note);
     configs.push_back(std::move(*cfg));
   }
   const std::size_t n_tasks = tasks->size(), n = n_tasks * configs.size();

@@ -120,3 +120,30 @@ TEST_CASE("the global planner defaults to roadmap_lazy_astar, a renamed plugin k
   REQUIRE(old);
   CHECK(old->motion_controller_info.name == "carrot_dwa");
 }
+
+TEST_CASE("setting the fidelity is enough: compose picks the controller that drives it",
+          "[nav][compose]") {
+  constexpr const char* kinematic = R"(navigator:
+  map_source:        {plugin: test_room}
+  graph_extractor:   {plugin: path_extended}
+  frontier_policy:   {plugin: nearest_to_goal}
+  motion_controller: {plugin: carrot_dwa, replan_steps: 7, lookahead: 1.5}
+)";
+  auto p = compose_text(kinematic, {"fidelity=waypoint"});
+  REQUIRE(p);
+  CHECK(p->motion_controller_info.name == "waypoint");
+  REQUIRE(p->notes.size() == 1);
+  CHECK_THAT(p->notes[0], Catch::StartsWith("nav.yaml:5: navigator.motion_controller: 'carrot_dwa' "
+                                            "does not support fidelity 'waypoint'; using "
+                                            "'waypoint' (its keys lookahead do not apply)"));
+  auto back = compose_text(kinematic);
+  REQUIRE(back);
+  CHECK(back->motion_controller_info.name == "carrot_dwa");
+  CHECK(back->notes.empty());
+  // A controller named on the command line is what the user asked for: refused, with the fix.
+  auto named = compose_text(kinematic, {"fidelity=waypoint", "motion_controller.plugin=carrot_dwa"});
+  REQUIRE_FALSE(named);
+  CHECK_THAT(named.error().message,
+             Catch::Contains("'carrot_dwa' does not support fidelity 'waypoint'; set "
+                             "motion_controller.plugin to one that does: waypoint"));
+}

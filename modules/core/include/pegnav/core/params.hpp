@@ -43,6 +43,7 @@ struct ParamValue {
 struct ParamBlock {
   std::string path;    ///< dotted config path, e.g. `navigator.frontier_policy`
   std::string plugin;  ///< plugin name (empty for non-plugin blocks)
+  std::string plugin_file;  ///< where `plugin:` was set (empty: on the command line, `--set`)
   std::string file;    ///< where the block is defined
   int line = 0;
   std::map<std::string, ParamValue> values;

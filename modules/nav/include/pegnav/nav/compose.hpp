@@ -3,6 +3,7 @@
 /// plugin's parameters and the pipeline's capabilities before anything runs.
 
 #include <string>
+#include <vector>
 
 #include "pegnav/config/config.hpp"
 #include "pegnav/core/frontier_policy.hpp"
@@ -95,6 +96,9 @@ struct Pipeline {
   PluginHandle<MotionControllerInterface> motion_controller;
   PluginInfo map_source_info, graph_extractor_info, frontier_policy_info, global_planner_info,
       motion_controller_info;
+  /// What compose chose for the config (e.g. the controller of the fidelity when the named one
+  /// drives another), one "file:line: path: ..." line each, for the caller to show.
+  std::vector<std::string> notes;
 };
 
 /// The global planner a config gets when it names none.
