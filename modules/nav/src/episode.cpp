@@ -76,7 +76,6 @@ class SimulatedEpisode {
   Pose2 pose_{};
   Scan scan_;
   std::vector<float> ranges_;
-  std::vector<DynamicObstacle> seen_;
 };
 
 LaserScan SimulatedEpisode::sense() {
@@ -92,9 +91,6 @@ LaserScan SimulatedEpisode::sense() {
   s.range_min = 0.0;
   s.range_max = params_.lidar_range;
   s.dynamic = scan_.dynamic;
-  seen_.clear();
-  for (const auto& o : crowd_.obstacles())
-    if (distance(o.position, pose_.position()) <= params_.lidar_range) seen_.push_back(o);
   return s;
 }
 
@@ -167,7 +163,7 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
     obs.pose = pose_;
     obs.stamp = t;
     obs.scan = sense();
-    obs.obstacles = seen_;
+    obs.obstacles = crowd_.obstacles();  // the Navigator keeps those within its LiDAR range
     obs.bumped = std::exchange(bumped, false);
     auto cmd = nav_.step(obs);
     if (!cmd) return finish(EpisodeStatus::error, cmd.error().message);

@@ -1,7 +1,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "files.hpp"
+#include "pegnav/nav/files.hpp"
 #include "pegnav/nav/episode.hpp"
 
 namespace pegnav {

@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "files.hpp"
+#include "pegnav/nav/files.hpp"
 #include "pegnav/nav/eval.hpp"
 
 namespace pegnav {

@@ -1,4 +1,4 @@
-#include "files.hpp"
+#include "pegnav/nav/files.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -65,7 +65,7 @@ struct Navigator::Impl final : RoadmapEditor {
 
   Pipeline* pipe;
   std::unique_ptr<Pipeline> owned;
-  NavigatorParams params;
+  const NavigatorParams& params;  ///< the pipeline's
   NavigatorOptions options;
   RobotParams robot_params;
   RoadmapBuilder builder;

@@ -25,6 +25,7 @@
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/nav/files.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/viz/plot.hpp"
 
@@ -303,22 +304,6 @@ Result<std::vector<CurveRow>> read_curves(const fs::path& file) {
   return rows;
 }
 
-/// Writes `text` beside `file` and renames it over `file`: a kill leaves the old file or the
-/// new one, never a part.
-Result<void> replace_file(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) return make_error(Errc::io, tmp.string() + ": write failed (disk full?)");
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) return make_error(Errc::io, file.string() + ": " + ec.message());
-  return ok();
-}
-
 /// Truncates a CSV to its header plus the rows whose first column is <= `last` (a resumed run
 /// drops what was logged after its checkpoint, and a line torn by a kill, which always comes
 /// after it: the rows up to a checkpoint are flushed before it is written).
@@ -338,7 +323,7 @@ Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* h
   in.close();
   std::string text;
   for (const auto& k : keep) text += k + "\n";
-  return replace_file(file, text);
+  return files::write_atomically(file, text);
 }
 
 }  // namespace
@@ -546,10 +531,10 @@ class Training {
     } else {
       for (auto [file, header] : {std::pair{run_files::curves_csv, curves_csv_header},
                                   std::pair{run_files::eval_csv, eval_csv_header}})
-        if (auto r = replace_file(o_.out / file, std::string(header) + "\n"); !r)
+        if (auto r = files::write_atomically(o_.out / file, std::string(header) + "\n"); !r)
           return std::move(r).error();
     }
-    if (auto r = replace_file(o_.out / run_files::config,
+    if (auto r = files::write_atomically(o_.out / run_files::config,
                               "# Resolved training configuration of this run (pegnav train)\n" +
                                   to_yaml(cfg) + "# effective training parameters\n# episodes: " +
                                   std::to_string(tp_.episodes) + "\n");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/sim/robot.hpp"
@@ -61,7 +62,6 @@ GlobalPlan RoadmapLazyAstar::keep(const PlanningContext& ctx, std::vector<Roadma
                                   Point2 waypoint, bool to_goal) {
   GlobalPlan plan;
   plan.points = to_points(*ctx.roadmap, route);
-  plan.route = route;
   route_ = std::move(route);
   waypoint_ = waypoint;
   to_goal_ = to_goal;
@@ -98,17 +98,23 @@ Result<std::optional<GlobalPlan>> RoadmapLazyAstar::plan_to_goal(const PlanningC
   }
   std::sort(near_.begin(), near_.end());
   if (near_.size() > 12) near_.resize(12);
+  // A node outside the robot's part of the roadmap has no path, and an A* to it would search
+  // all of that part: one traversal tells them apart. (Edges removed below only shrink the
+  // part, so a node outside it stays outside.)
+  bool marked = false;
   for (const auto& [d, v] : near_) {
     (void)d;
     const Point2 from = g[v].position;
-    for (const Point2 q : approach_) {
-      if (sweep_collides(belief, from, q, r, true)) continue;
-      auto path = lazy_astar(ctx, v);
-      if (!path) break;  // this node is cut off: try the next one
-      GlobalPlan plan = keep(ctx, std::move(*path), goal, true);
-      plan.points.push_back(q);
-      return std::optional<GlobalPlan>(std::move(plan));
-    }
+    const auto q = std::find_if(approach_.begin(), approach_.end(),
+                                [&](Point2 a) { return !sweep_collides(belief, from, a, r, true); });
+    if (q == approach_.end()) continue;  // this node sees no approach point
+    if (!std::exchange(marked, true)) mark_connected(g, ctx.robot_vertex, reachable_);
+    if (v >= reachable_.size() || !reachable_[v]) continue;
+    auto path = lazy_astar(ctx, v);
+    if (!path) continue;  // cut off by the lazy checks: try the next node
+    GlobalPlan plan = keep(ctx, std::move(*path), goal, true);
+    plan.points.push_back(*q);
+    return std::optional<GlobalPlan>(std::move(plan));
   }
   return none();
 }

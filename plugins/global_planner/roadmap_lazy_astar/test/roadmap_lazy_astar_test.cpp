@@ -78,8 +78,7 @@ TEST_CASE("roadmap_lazy_astar plans along the roadmap and drops an edge a later 
   auto plan = p.plan_to(ctx, in, 0);
   REQUIRE(plan);
   REQUIRE(plan->has_value());
-  CHECK((*plan)->route == std::vector<RoadmapVertex>{0, 1, 2, 3});
-  CHECK((*plan)->points.back() == Point2{13, 5});
+  CHECK((*plan)->points == std::vector<Point2>{{4, 5}, {7, 5}, {10, 5}, {13, 5}});
 
   // A wall across the edge 2-3 seen after it was laid: the edge goes, no path remains, the
   // waypoint is blacklisted and not offered again.

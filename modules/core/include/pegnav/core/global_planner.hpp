@@ -52,11 +52,9 @@ struct PlanningContext {
   std::span<const Pose2> trajectory;
 };
 
-/// A path for the motion controller (map frame, metres) and, when it runs on the roadmap, the
-/// roadmap vertices it passes (for recovery).
+/// A path for the motion controller (map frame, metres), first point near the robot.
 struct GlobalPlan {
   std::vector<Point2> points;
-  std::vector<RoadmapVertex> route;
 };
 
 /// A model: `using concept_tag = global_planner_tag;`, a `Params` struct, a constructor from
