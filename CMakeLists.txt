@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pegnav VERSION 0.1.0 LANGUAGES CXX)
+project(pegnav VERSION 1.0.0 LANGUAGES C CXX)
 
 option(PEGNAV_WITH_TORCH "Build the learned policy and the trainer (LibTorch)" ON)
 option(PEGNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
@@ -43,6 +43,9 @@ endforeach()
 add_subdirectory(plugins)
 add_subdirectory(policies)
 
+# Adapters for other languages (before cmake/install.cmake: they join the package).
+add_subdirectory(adapters/c)
+
 if(PEGNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
@@ -55,7 +58,7 @@ endif()
 
 # Everything that loads plugins at run time depends on all of them being built.
 get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
-foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop)
+foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop c_navigator_loop c_api_test)
   if(TARGET ${_t})
     add_dependencies(${_t} ${_plugins})
   endif()

@@ -13,5 +13,5 @@
 namespace pegnav {
 inline constexpr unsigned abi_major = PEGNAV_ABI_MAJOR;
 inline constexpr unsigned abi_minor = PEGNAV_ABI_MINOR;
-inline constexpr const char* library_version = "0.1.0";
+inline constexpr const char* library_version = "1.0.0";
 }  // namespace pegnav
