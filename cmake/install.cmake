@@ -8,7 +8,7 @@ set(_pegnav_cmake_dir ${PEGNAV_INSTALL_LIBDIR}/cmake/pegnav)
 install(EXPORT pegnavTargets NAMESPACE pegnav:: DESTINATION ${_pegnav_cmake_dir})
 configure_package_config_file(cmake/pegnavConfig.cmake.in
   ${PROJECT_BINARY_DIR}/package/pegnavConfig.cmake INSTALL_DESTINATION ${_pegnav_cmake_dir})
-# The SONAME carries the major version only, so any 0.x.y satisfies a request for 0.1.
+# The SONAME carries the major version only, so any 1.x.y satisfies a request for 1.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/pegnavConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/package/pegnavConfig.cmake

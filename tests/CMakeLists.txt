@@ -8,10 +8,11 @@ set_tests_properties(cli:exit_codes_and_messages PROPERTIES ENVIRONMENT "PEGNAV_
 
 # The installed package: install into a temporary prefix, run the installed CLI there and after
 # moving the prefix, and build a project outside the tree against it (find_package, pkg-config,
-# an out-of-tree plugin). Needs the whole build; the consumer project builds with -j2.
+# an out-of-tree plugin: examples/consumer, in C++ and C). Needs the whole build; the consumer
+# project builds with -j2.
 add_test(NAME install:package_and_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_COMMAND}
-                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/consumer
                  ${PEGNAV_WITH_TORCH})
 set_tests_properties(install:package_and_consumer PROPERTIES
   ENVIRONMENT "PEGNAV_PLUGIN_PATH=" TIMEOUT 1500 PROCESSORS 2)
@@ -26,16 +27,42 @@ if(TARGET pegnav-train)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:pegnav-train>)
   set_tests_properties(cli:train_resume_after_kill PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
 endif()
-# docs/navigator.md's example: compiled, run against the built plugins, and shown verbatim.
-add_executable(navigator_loop ${PROJECT_SOURCE_DIR}/examples/navigator/navigator_loop.cpp)
+# The Navigator loops of examples/consumer (C++ and C), built here too: compiled, run against the
+# built plugins, and shown verbatim by docs/navigator.md and docs/embedding.md.
+add_executable(navigator_loop ${PROJECT_SOURCE_DIR}/examples/consumer/navigator_loop.cpp)
 target_link_libraries(navigator_loop PRIVATE pegnav::nav)
 set_target_properties(navigator_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 pegnav_warnings(navigator_loop)
+add_executable(c_navigator_loop ${PROJECT_SOURCE_DIR}/examples/consumer/c_navigator_loop.c)
+target_link_libraries(c_navigator_loop PRIVATE pegnav::c m)
+set_target_properties(c_navigator_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+                      C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(c_navigator_loop PRIVATE -Wall -Wextra -pedantic -Werror)
 add_test(NAME examples:navigator_loop
          COMMAND navigator_loop ${PROJECT_SOURCE_DIR}/examples/configs/utility.yaml)
-set_tests_properties(examples:navigator_loop PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH="
-                     PASS_REGULAR_EXPRESSION "goal reached")
-add_test(NAME docs:navigator_example_is_shown
-         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/navigator.md
-                 -DSNIPPET=${PROJECT_SOURCE_DIR}/examples/navigator/navigator_loop.cpp
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/contains.cmake)
+add_test(NAME examples:c_navigator_loop_kinematic
+         COMMAND c_navigator_loop ${PROJECT_SOURCE_DIR}/examples/configs/utility.yaml)
+add_test(NAME examples:c_navigator_loop_waypoint
+         COMMAND c_navigator_loop ${PROJECT_SOURCE_DIR}/examples/consumer/navigator.yaml)
+set_tests_properties(examples:navigator_loop examples:c_navigator_loop_kinematic
+                     examples:c_navigator_loop_waypoint PROPERTIES
+                     ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "goal reached")
+foreach(_doc_snippet
+    "navigator.md;examples/consumer/navigator_loop.cpp"
+    "embedding.md;examples/consumer/navigator_loop.cpp"
+    "embedding.md;examples/consumer/c_navigator_loop.c"
+    "embedding.md;examples/consumer/CMakeLists.txt"
+    "embedding.md;examples/consumer/navigator.yaml"
+    "embedding.md;examples/consumer/goal_greedy.yaml"
+    "embedding.md;examples/consumer/goal_greedy/manifest.yaml"
+    "embedding.md;examples/consumer/goal_greedy/CMakeLists.txt"
+    "embedding.md;examples/consumer/goal_greedy/plugin.cpp")
+  list(GET _doc_snippet 0 _doc)
+  list(GET _doc_snippet 1 _snippet)
+  string(REGEX REPLACE "[/.]" "_" _name "${_snippet}")
+  string(REGEX REPLACE "\\.md$" "" _doc_name "${_doc}")
+  add_test(NAME docs:${_doc_name}_shows_${_name}
+           COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/${_doc}
+                   -DSNIPPET=${PROJECT_SOURCE_DIR}/${_snippet}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/contains.cmake)
+endforeach()

@@ -1,6 +1,9 @@
 // Drive pegnav::Navigator from your own loop: a robot in a 20 x 10 m room with a 360-beam scanner.
+// navigator_loop [config.yaml [key=value ...]]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "pegnav/nav/navigator.hpp"
@@ -18,7 +21,8 @@ void scan_room(pegnav::Pose2 p, std::vector<float>& ranges) {
 int main(int argc, char** argv) {
   pegnav::Registry plugins;
   plugins.scan(pegnav::Registry::default_search_path());
-  auto nav = pegnav::Navigator::create(argc > 1 ? argv[1] : "navigator.yaml", {}, plugins);
+  const std::vector<std::string> overrides(argv + std::min(argc, 2), argv + argc);  // as --set
+  auto nav = pegnav::Navigator::create(argc > 1 ? argv[1] : "navigator.yaml", overrides, plugins);
   if (!nav) return std::fprintf(stderr, "%s\n", nav.error().message.c_str()), 2;
   pegnav::Pose2 pose{1, 1, 0};
   if (auto r = nav->reset(pose, {{18, 8}}, {0, 0, 20, 10, 0.1}); !r)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The installed package, as a user gets it: `cmake --install` into a temporary prefix, the tree
 # it leaves, the installed CLI (before and after moving the prefix), plugin discovery
-# (PEGNAV_PLUGIN_PATH, a .so path in a config), pkg-config, and a CMake project outside the
-# repository that finds the package, links pegnav::nav and builds its own plugin.
+# (PEGNAV_PLUGIN_PATH, a .so path in a config), pkg-config (C++ and C), and examples/consumer, a
+# CMake project outside the repository that finds the package, drives the Navigator in C++
+# (pegnav::nav) and in C (pegnav::c), and builds its own plugin.
 # Usage: install_test.sh <cmake> <build dir> <consumer project dir> <with torch: ON|OFF>
 set -u
 cmake="$1"
@@ -48,6 +49,7 @@ fi
 
 # --- The installed tree.
 for f in bin/pegnav include/pegnav/core/plugin.hpp include/pegnav/nav/compose.hpp \
+         include/pegnav/pegnav.h lib/pkgconfig/pegnav_c.pc \
          include/pegnav/plugin/registry.hpp include/pegnav/config/config.hpp \
          lib/cmake/pegnav/pegnavConfig.cmake lib/cmake/pegnav/pegnavConfigVersion.cmake \
          lib/cmake/pegnav/pegnavTargets.cmake lib/cmake/pegnav/pegnav_plugin.cmake \
@@ -64,21 +66,33 @@ if [ "$with_torch" = ON ]; then
 fi
 # Shared libraries with a versioned SONAME; nothing finds its libraries through a path of the
 # build tree, everything through $ORIGIN.
-for m in core world sim mapgen roadmap viz config plugin nav; do
+for m in core world sim mapgen roadmap viz config plugin nav c; do
   lib="$prefix/lib/libpegnav_$m.so"
-  check "libpegnav_$m.so.0.1.0" test -f "$lib.0.1.0"
-  check "libpegnav_$m.so -> .so.0" test "$(readlink "$lib")" = "libpegnav_$m.so.0"
-  check "libpegnav_$m.so.0 -> .so.0.1.0" test "$(readlink "$lib.0")" = "libpegnav_$m.so.0.1.0"
-  check "SONAME of libpegnav_$m" grep -q "(SONAME).*\[libpegnav_$m.so.0\]" \
-    <(readelf -d "$lib.0.1.0")
+  check "libpegnav_$m.so.1.0.0" test -f "$lib.1.0.0"
+  check "libpegnav_$m.so -> .so.1" test "$(readlink "$lib")" = "libpegnav_$m.so.1"
+  check "libpegnav_$m.so.1 -> .so.1.0.0" test "$(readlink "$lib.1")" = "libpegnav_$m.so.1.0.0"
+  check "SONAME of libpegnav_$m" grep -q "(SONAME).*\[libpegnav_$m.so.1\]" \
+    <(readelf -d "$lib.1.0.0")
 done
+# The C library exports the C API and nothing of the C++ it is written in.
+if nm -D --defined-only "$prefix/lib/libpegnav_c.so.1" | awk '$2 == "T" {print $3}' |
+     grep -v '^pegnav_' | grep -q .; then
+  fail "libpegnav_c exports more than pegnav_* functions:"
+  nm -D --defined-only "$prefix/lib/libpegnav_c.so.1" | awk '$2 == "T" {print $3}' |
+    grep -v '^pegnav_' | head -5
+else
+  pass
+fi
+check "libpegnav_c exports pegnav_navigator_step" grep -q " T pegnav_navigator_step$" \
+  <(nm -D --defined-only "$prefix/lib/libpegnav_c.so.1")
 check "no static pegnav library installed" test -z "$(find "$prefix" -name '*.a')"
 rpath() { readelf -d "$1" | sed -n 's/.*(\(RPATH\|RUNPATH\)).*\[\(.*\)\]/\2/p'; }
 check "bin/pegnav RUNPATH" test "$(rpath "$prefix/bin/pegnav")" = '$ORIGIN/../lib'
-check "libpegnav_nav RUNPATH" test "$(rpath "$prefix/lib/libpegnav_nav.so.0.1.0")" = '$ORIGIN'
+check "libpegnav_nav RUNPATH" test "$(rpath "$prefix/lib/libpegnav_nav.so.1.0.0")" = '$ORIGIN'
+check "libpegnav_c RUNPATH" test "$(rpath "$prefix/lib/libpegnav_c.so.1.0.0")" = '$ORIGIN'
 check "plugin RUNPATH" test "$(rpath "$prefix/lib/pegnav/plugins/pegnav_path_extended.so")" = \
   '$ORIGIN/../..'
-check "bin/pegnav needs libpegnav_nav.so.0" grep -q "(NEEDED).*\[libpegnav_nav.so.0\]" \
+check "bin/pegnav needs libpegnav_nav.so.1" grep -q "(NEEDED).*\[libpegnav_nav.so.1\]" \
   <(readelf -d "$prefix/bin/pegnav")
 while IFS= read -r -d '' f; do
   if readelf -d "$f" 2>/dev/null | grep -E '(RPATH|RUNPATH)' | grep -qE "$build|$source_dir"; then
@@ -99,6 +113,8 @@ fi
 check "pegnav::nav exported" grep -q "add_library(pegnav::nav SHARED IMPORTED)" \
   "$prefix/lib/cmake/pegnav/pegnavTargets.cmake"
 check "pegnav::core exported" grep -q "add_library(pegnav::core SHARED IMPORTED)" \
+  "$prefix/lib/cmake/pegnav/pegnavTargets.cmake"
+check "pegnav::c exported" grep -q "add_library(pegnav::c SHARED IMPORTED)" \
   "$prefix/lib/cmake/pegnav/pegnavTargets.cmake"
 check "include directory is the prefix's" grep -q 'INTERFACE_INCLUDE_DIRECTORIES "${_IMPORT_PREFIX}/include"' \
   "$prefix/lib/cmake/pegnav/pegnavTargets.cmake"
@@ -142,7 +158,7 @@ mv "$prefix" "$tmp/moved/"
 prefix="$tmp/moved/prefix"
 run_installed "$prefix" moved
 
-# --- A CMake project outside the repository, against the moved prefix only.
+# --- examples/consumer: a CMake project outside the repository, against the moved prefix only.
 cp -r "$consumer_src" "$tmp/consumer"
 if ! "$cmake" -S "$tmp/consumer" -B "$tmp/consumer-build" -DCMAKE_BUILD_TYPE=Release \
        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF \
@@ -164,6 +180,16 @@ else
   consumer="$tmp/consumer-build/pegnav_consumer"
   own="$tmp/consumer-build/lib/pegnav/plugins"
   check "out-of-tree plugin built" test -s "$own/pegnav_goal_greedy.so"
+  # Its Navigator loops, C++ and C, with the installed plugins and with its own (by config).
+  for prog in navigator_loop c_navigator_loop; do
+    for cfg in navigator.yaml goal_greedy.yaml; do
+      expect 0 "goal reached" -- env -C "$tmp/consumer-build" "./$prog" "$cfg"
+    done
+    expect 2 "unknown frontier_policy plugin 'no_such'" -- env -C "$tmp/consumer-build" \
+      "./$prog" navigator.yaml frontier_policy.plugin=no_such
+  done
+  expect 0 "goal reached" -- "$tmp/consumer-build/c_navigator_loop" "$tmp/nav.yaml" \
+    fidelity=kinematic motion_controller.plugin=carrot_dwa
   expect 0 "frontier_policy: nearest_to_goal 1.0.0 ($prefix/lib/pegnav/plugins/pegnav_nearest_to_goal.so)" \
     -- "$consumer" "$tmp/nav.yaml"
   expect 0 "graph_extractor: path_extended" -- "$consumer" "$tmp/nav.yaml"
@@ -194,7 +220,8 @@ fi
 
 # --- pkg-config: a program built with its flags alone runs and finds the moved plugins.
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
-expect 0 "0.1.0" -- pkg-config --modversion pegnav
+expect 0 "1.0.0" -- pkg-config --modversion pegnav
+expect 0 "1.0.0" -- pkg-config --modversion pegnav_c
 expect 0 "-std=c++20" -- pkg-config --cflags pegnav
 check "pkg-config's includedir is the prefix's" \
   test "$(realpath "$(pkg-config --variable=includedir pegnav)")" = "$prefix/include"
@@ -218,6 +245,19 @@ else
   cat "$tmp/pc.log"
   fail "a program does not build with pkg-config's flags"
 fi
+
+# The C program of examples/consumer with pegnav_c.pc's flags alone, as docs/embedding.md shows.
+cd "$tmp/consumer"
+# shellcheck disable=SC2046
+if cc -std=c99 -Wall -Wextra -pedantic -Werror c_navigator_loop.c -o my_robot \
+     $(pkg-config --cflags --libs pegnav_c) -lm >"$tmp/pc_c.log" 2>&1; then
+  pass
+  expect 0 "goal reached" -- ./my_robot navigator.yaml
+else
+  cat "$tmp/pc_c.log"
+  fail "the C program does not build with pkg-config's flags (pegnav_c)"
+fi
+cd - >/dev/null
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]
