@@ -23,3 +23,5 @@ if(TARGET pegnav_learned_bench)
   target_compile_definitions(pegnav_learned_bench PRIVATE
     PEGNAV_SHIPPED_MODEL="${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt")
 endif()
+# c_api_bench.cpp: the C API against Navigator::step.
+target_link_libraries(pegnav_bench PRIVATE pegnav::c)
