@@ -6,6 +6,7 @@ option(PEGNAV_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(PEGNAV_BUILD_BENCHMARKS "Build pegnav_bench (Google Benchmark)" ON)
 option(PEGNAV_WERROR "Treat warnings as errors" OFF)
 option(PEGNAV_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(PEGNAV_WITH_PYTHON "Build the Python package pegnav (pybind11; adapters/python)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,9 +54,14 @@ if(PEGNAV_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
+# The Python package (docs/python.md), when pybind11 was found (vendor.cmake).
+if(PEGNAV_WITH_PYTHON AND pybind11_FOUND)
+  add_subdirectory(adapters/python)
+endif()
+
 # Everything that loads plugins at run time depends on all of them being built.
 get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
-foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop)
+foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop pegnav_python)
   if(TARGET ${_t})
     add_dependencies(${_t} ${_plugins})
   endif()

@@ -58,6 +58,39 @@ if(PEGNAV_WITH_TORCH)
                  "LibTorch (or configure with -DPEGNAV_WITH_TORCH=OFF for a light core)")
 endif()
 
+if(PEGNAV_WITH_PYTHON)
+  # Debian's interpreter by default (python3-numpy and python3-pytest belong to it), not
+  # whichever python3 comes first on PATH; -DPython_EXECUTABLE=... chooses another.
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  pegnav_require(python3-dev Python_FOUND "Python 3 and its headers")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 QUIET CONFIG)
+  pegnav_require(pybind11-dev pybind11_FOUND "pybind11 (or configure with -DPEGNAV_WITH_PYTHON=OFF)")
+  if(Python_FOUND)
+    execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy" RESULT_VARIABLE _no_numpy
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(_no_numpy)
+      set(_numpy_found FALSE)
+    else()
+      set(_numpy_found TRUE)
+    endif()
+    pegnav_require(python3-numpy _numpy_found "NumPy for ${Python_EXECUTABLE}")
+    if(PEGNAV_BUILD_TESTS)
+      execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _no_pytest
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(_no_pytest)
+        set(_pytest_found FALSE)
+      else()
+        set(_pytest_found TRUE)
+      endif()
+      pegnav_require(python3-pytest _pytest_found "pytest for ${Python_EXECUTABLE}")
+    endif()
+  endif()
+endif()
+
 if(PEGNAV_MISSING)
   list(JOIN PEGNAV_MISSING " " _pegnav_missing)
   message(FATAL_ERROR "pegnav: missing dependencies. Run: apt-get install ${_pegnav_missing}")
@@ -65,7 +98,7 @@ endif()
 
 # Third-party headers are system includes so that -Werror judges our code only.
 foreach(_t Eigen3::Eigen fmt::fmt range-v3::range-v3 yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
-           torch torch_cpu c10)
+           torch torch_cpu c10 pybind11::headers Python::Module)
   if(TARGET ${_t})
     get_target_property(_inc ${_t} INTERFACE_INCLUDE_DIRECTORIES)
     if(_inc)

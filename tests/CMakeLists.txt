@@ -12,7 +12,7 @@ set_tests_properties(cli:exit_codes_and_messages PROPERTIES ENVIRONMENT "PEGNAV_
 add_test(NAME install:package_and_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_COMMAND}
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
-                 ${PEGNAV_WITH_TORCH})
+                 ${PEGNAV_WITH_TORCH} "$<$<TARGET_EXISTS:pegnav_python>:${Python_EXECUTABLE}>")
 set_tests_properties(install:package_and_consumer PROPERTIES
   ENVIRONMENT "PEGNAV_PLUGIN_PATH=" TIMEOUT 1500 PROCESSORS 2)
 

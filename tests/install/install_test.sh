@@ -3,12 +3,14 @@
 # it leaves, the installed CLI (before and after moving the prefix), plugin discovery
 # (PEGNAV_PLUGIN_PATH, a .so path in a config), pkg-config, and a CMake project outside the
 # repository that finds the package, links pegnav::nav and builds its own plugin.
-# Usage: install_test.sh <cmake> <build dir> <consumer project dir> <with torch: ON|OFF>
+# The Python package, when built: imported from the prefix's site folder, plugins found there.
+# Usage: install_test.sh <cmake> <build dir> <consumer project dir> <with torch: ON|OFF> [python]
 set -u
 cmake="$1"
 build="$(cd "$2" && pwd)"
 consumer_src="$3"
 with_torch="$4"
+python="${5:-}"
 source_dir="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -134,6 +136,23 @@ run_installed() {  # run_installed <prefix> <label>
     expect 0 "reached" -- "$p/bin/pegnav" run --config "$tmp/nav.yaml" --map "$map" \
       --set frontier_policy.plugin=learned --out "$tmp/run_learned_$label"
     expect 0 "--resume" -- "$p/bin/pegnav" train --help
+  fi
+  if [ -n "$python" ]; then  # the Python package: its extension, libraries and plugins
+    local init site
+    init="$(find "$p/lib" -path '*/pegnav/__init__.py' | head -1)"
+    check "$label: pegnav/__init__.py installed" test -n "$init"
+    site="$(dirname "$(dirname "$init")")"
+    expect 0 "python: reached" -- env PYTHONPATH="$site" "$python" -c "
+import pegnav
+assert pegnav.__file__.startswith('$p/'), pegnav.__file__
+assert '$p/lib/pegnav/plugins' in [str(d) for d in pegnav.plugin_search_path()]
+env = pegnav.Env('$tmp/nav.yaml', difficulty='easy')
+env.reset(seed=1)
+while True:
+    _, _, terminated, truncated, info = env.step(env.policy_action())
+    if terminated or truncated:
+        break
+print('python:', info['status'])"
   fi
 }
 run_installed "$prefix" installed

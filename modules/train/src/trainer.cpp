@@ -25,6 +25,7 @@
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/nav/reward.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/viz/plot.hpp"
 
@@ -111,18 +112,19 @@ struct Rollout {
   double reward = 0.0;
 };
 
-/// Rewards of an episode's decisions (see trainer.hpp). A decision's execution lasts until the
+/// Rewards of an episode's decisions (see trainer.hpp; the formula is nav/reward.hpp's, which
+/// pegnav.Env shares). A decision's execution lasts until the
 /// next decision (or the end); the last one collects r_arrival on success. When the episode did
 /// not reach the goal, the last decision has no successor to bootstrap from and is dropped.
 /// `potential` (empty: no shaping) holds Phi at each decision; Phi is 0 at the goal.
 Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision>& log,
                        const std::vector<double>& potential, const TrainParams& tp) {
   Rollout out;
+  const RewardParams rp{tp.r_arrival, tp.w_path};
   for (std::size_t i = 0; i < log.size(); ++i) {
     const bool last = i + 1 == log.size();
     const double until = last ? result.path_length_m : log[i + 1].travelled;
-    double r = tp.w_path * std::max(0.0, until - log[i].travelled);
-    if (last && result.success) r += tp.r_arrival;
+    const double r = decision_reward(rp, log[i].travelled, until, last && result.success);
     out.reward += r;
     if (last && !result.success) break;
     Transition t;
@@ -135,7 +137,8 @@ Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision
     t.oracle_cost = std::move(log[i].oracle_cost);
     out.transitions.push_back(std::move(t));
   }
-  if (log.empty() && result.success) out.reward = tp.r_arrival + tp.w_path * result.path_length_m;
+  if (log.empty() && result.success)
+    out.reward = decision_reward(rp, 0.0, result.path_length_m, true);
   out.result = std::move(result);
   return out;
 }

@@ -1,0 +1,83 @@
+"""Wall time per decision of pegnav.Env.step and pegnav.VectorEnv.step, from Python.
+
+One decision = one Env.step: the action handed to the navigator, the simulator run (sensing,
+roadmap, controller) up to the next decision of the frontier policy, and the next observation
+built as NumPy arrays. The navigator is the training one (examples/configs/train.yaml: waypoint
+fidelity); the actions are uniformly random frontiers (the cheapest choice on the Python side,
+so the figure is the environment's). Maps: generated dungeons (`--difficulty`), and the
+goal-reaching maps of ../shared/maps/goal/train when that folder exists.
+
+    PYTHONPATH=build/python python3 benchmarks/python/bench_env.py [--decisions 3000]
+"""
+import argparse
+import os
+import pathlib
+import time
+
+import numpy as np
+
+import pegnav
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+GOAL_MAPS = ROOT.parent / "shared/maps/goal/train"
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--config", default=str(ROOT / "examples/configs/train.yaml"))
+parser.add_argument("--decisions", type=int, default=3000, help="decisions per measurement")
+parser.add_argument("--vector", type=int, default=os.cpu_count() or 2, help="VectorEnv size")
+parser.add_argument("--difficulty", default="medium")
+parser.add_argument("--map-limit", type=int, default=200, help="goal maps used (first N)")
+args = parser.parse_args()
+
+
+def measure_env(**where):
+    env = pegnav.Env(args.config, seed=0, **where)
+    rng = np.random.default_rng(0)
+    obs, _ = env.reset()
+    spent, done, episodes = 0.0, 0, 0
+    while done < args.decisions:
+        a = int(rng.integers(len(obs["frontier_indices"])))
+        t0 = time.perf_counter()
+        obs, _, terminated, truncated, _ = env.step(a)
+        spent += time.perf_counter() - t0
+        done += 1
+        if terminated or truncated:
+            episodes += 1
+            obs, _ = env.reset()  # not timed
+    env.close()
+    return spent / done, episodes
+
+
+def measure_vector(**where):
+    n = args.vector
+    venv = pegnav.VectorEnv(n, args.config, seed=0, **where)
+    rng = np.random.default_rng(0)
+    obs, _ = venv.reset()
+    steps = max(1, args.decisions // n)
+    t0 = time.perf_counter()
+    for _ in range(steps):  # finished environments reset inside step (timed)
+        actions = [int(rng.integers(len(o["frontier_indices"]))) for o in obs]
+        obs, _, _, _, _ = venv.step(actions)
+    wall = time.perf_counter() - t0
+    venv.close()
+    return wall / (steps * n), n
+
+
+sources = [(f"generated {args.difficulty}", {"difficulty": args.difficulty})]
+if GOAL_MAPS.is_dir():
+    files = sorted(GOAL_MAPS.iterdir(), key=lambda p: (len(p.name), p.name))
+    files = [str(p) for p in files if p.suffix.lower() in (".png", ".pgm")][: args.map_limit]
+    sources.append((f"goal/train (first {len(files)})", {"maps": files}))
+
+cores = os.cpu_count() or 1
+print(f"config {pathlib.Path(args.config).name}, {args.decisions} decisions per row, "
+      f"{cores} cores, load average {os.getloadavg()[0]:.2f}")
+print("| maps | Env.step per decision | episodes | VectorEnv.step per decision (n) | per core |")
+print("|---|---|---|---|---|")
+for label, where in sources:
+    per, episodes = measure_env(**where)
+    vper, n = measure_vector(**where)
+    per_core = vper * min(n, cores)
+    print(f"| {label} | {per * 1e3:.3f} ms | {episodes} | {vper * 1e3:.3f} ms ({n}) | "
+          f"{per_core * 1e3:.3f} ms |")
+print(f"load average at the end {os.getloadavg()[0]:.2f}")
