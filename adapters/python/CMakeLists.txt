@@ -16,7 +16,8 @@ set(PEGNAV_PYTHON_SITE_DIR ${PEGNAV_PYTHON_SITE_DIR} CACHE STRING
     "Python site folder, relative to the install prefix")
 file(RELATIVE_PATH _py_to_lib /x/${PEGNAV_PYTHON_SITE_DIR}/pegnav /x/${PEGNAV_INSTALL_LIBDIR})
 
-pybind11_add_module(pegnav_python MODULE src/module.cpp src/env.cpp)
+# NO_EXTRAS: no LTO (it took minutes of serial link time for no measurable gain).
+pybind11_add_module(pegnav_python MODULE NO_EXTRAS src/module.cpp src/env.cpp)
 target_link_libraries(pegnav_python PRIVATE pegnav::nav pegnav::mapgen fmt::fmt)
 set_target_properties(pegnav_python PROPERTIES
   OUTPUT_NAME _pegnav

@@ -48,6 +48,19 @@ def measure_env(**where):
     return spent / done, episodes
 
 
+def measure_alone(**where):
+    """The same navigator and episodes with the random policy deciding in C++ (Env.run_policy):
+    the simulator's own cost per policy decision, without Python or the handoff."""
+    env = pegnav.Env(args.config, seed=0, overrides=["frontier_policy.plugin=random"], **where)
+    spent, done = 0.0, 0
+    while done < args.decisions:
+        t0 = time.perf_counter()
+        info = env.run_policy()
+        spent += time.perf_counter() - t0
+        done += info["decision"]
+    return spent / done
+
+
 def measure_vector(**where):
     n = args.vector
     venv = pegnav.VectorEnv(n, args.config, seed=0, **where)
@@ -72,12 +85,14 @@ if GOAL_MAPS.is_dir():
 cores = os.cpu_count() or 1
 print(f"config {pathlib.Path(args.config).name}, {args.decisions} decisions per row, "
       f"{cores} cores, load average {os.getloadavg()[0]:.2f}")
-print("| maps | Env.step per decision | episodes | VectorEnv.step per decision (n) | per core |")
-print("|---|---|---|---|---|")
+print("| maps | Env.step per decision | episodes | C++ alone per decision | "
+      "VectorEnv.step per decision (n) | per core |")
+print("|---|---|---|---|---|---|")
 for label, where in sources:
     per, episodes = measure_env(**where)
+    alone = measure_alone(**where)
     vper, n = measure_vector(**where)
     per_core = vper * min(n, cores)
-    print(f"| {label} | {per * 1e3:.3f} ms | {episodes} | {vper * 1e3:.3f} ms ({n}) | "
-          f"{per_core * 1e3:.3f} ms |")
+    print(f"| {label} | {per * 1e3:.3f} ms | {episodes} | {alone * 1e3:.3f} ms | "
+          f"{vper * 1e3:.3f} ms ({n}) | {per_core * 1e3:.3f} ms |")
 print(f"load average at the end {os.getloadavg()[0]:.2f}")

@@ -19,6 +19,10 @@ class Env::ExternalPolicy final : public FrontierPolicyInterface {
 
   Result<std::size_t> select(const PolicyInput& input,
                              const PolicyContext& context) noexcept override {
+    if (passthrough) {  // Env::run_policy: the configured policy decides, in this thread
+      ++passthrough_calls;
+      return inner_->select(input, context);
+    }
     std::unique_lock lock(env_.mutex_);
     if (env_.abort_) return abandoned();
     env_.pending_input_ = &input;
@@ -38,6 +42,9 @@ class Env::ExternalPolicy final : public FrontierPolicyInterface {
     return ok();
   }
   FrontierPolicyInterface* inner() const noexcept { return inner_.get(); }
+
+  bool passthrough = false;
+  std::uint64_t passthrough_calls = 0;
 
  private:
   static Error abandoned() {
@@ -123,8 +130,7 @@ bool Env::awaiting_action() const noexcept {
   return phase_ == Phase::deciding;
 }
 
-Result<void> Env::start_episode() {
-  if (thread_.joinable()) thread_.join();
+Result<std::uint64_t> Env::load_next() {
   const std::uint64_t seed = next_seed_;
   next_seed_ += options_.seed_stride;
   EpisodeRequest req;
@@ -133,6 +139,29 @@ Result<void> Env::start_episode() {
   auto scenario = pipeline_.map_source->load(req);
   if (!scenario) return std::move(scenario).error();
   scenario_ = std::move(*scenario);
+  return seed;
+}
+
+Result<Env::PolicyRun> Env::run_policy(std::optional<std::uint64_t> seed) {
+  close();
+  if (!external_->inner())
+    return make_error(Errc::invalid_input, "run_policy: the config names no frontier_policy");
+  if (seed) next_seed_ = *seed;
+  auto s = load_next();
+  if (!s) return std::move(s).error();
+  external_->passthrough = true;
+  external_->passthrough_calls = 0;
+  PolicyRun out{run_episode(pipeline_, scenario_, *s), 0};
+  external_->passthrough = false;
+  out.policy_decisions = external_->passthrough_calls;
+  return out;
+}
+
+Result<void> Env::start_episode() {
+  if (thread_.joinable()) thread_.join();
+  auto loaded = load_next();
+  if (!loaded) return std::move(loaded).error();
+  const std::uint64_t seed = *loaded;
   state_.input = PolicyInput{};
   state_.decision = 0;
   state_.travelled = 0.0;

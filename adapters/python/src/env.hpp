@@ -82,6 +82,15 @@ class Env {
   /// advance their state as when they are asked in an episode.
   Result<std::size_t> policy_action();
 
+  /// A whole episode (the next one, or the one of `seed`) with the configured frontier policy
+  /// deciding, in the calling thread and without any handoff: `pegnav eval`'s episode. For
+  /// comparisons and as the baseline of the Env's own cost.
+  struct PolicyRun {
+    EpisodeResult result;
+    std::uint64_t policy_decisions = 0;  ///< times the policy was asked (Env steps)
+  };
+  Result<PolicyRun> run_policy(std::optional<std::uint64_t> seed);
+
   /// Ends the running episode (if any) and its thread.
   void close() noexcept;
 
@@ -95,6 +104,7 @@ class Env {
 
  private:
   Env() = default;
+  Result<std::uint64_t> load_next();  ///< the next episode's scenario; returns its seed
   Result<void> start_episode();
   void wait_locked(std::unique_lock<std::mutex>& lock);
   void capture_decision();

@@ -497,6 +497,27 @@ PYBIND11_MODULE(_pegnav, m) {
              return unwrap(std::move(r));
            },
            "The configured frontier policy's choice at the current decision (not executed).")
+      .def("run_policy",
+           [](Env& e, std::optional<std::int64_t> seed) {
+             const auto s = seed_of(seed);
+             Result<Env::PolicyRun> r = make_error(Errc::internal, "");
+             {
+               py::gil_scoped_release unlocked;
+               r = e.run_policy(s);
+             }
+             const auto run = unwrap(std::move(r));
+             EnvState st;
+             st.result = run.result;
+             st.map = run.result.map;
+             st.seed = run.result.seed;
+             st.decision = run.policy_decisions;
+             py::dict info = env_info(st);
+             info["travelled"] = run.result.path_length_m;
+             return info;
+           },
+           "seed"_a = py::none(),
+           "Runs a whole episode (the next one, or seed's) with the configured policy deciding "
+           "in C++ (no Python in the loop): pegnav eval's episode; returns its info.")
       .def("close", [](Env& e) {
         py::gil_scoped_release unlocked;
         e.close();

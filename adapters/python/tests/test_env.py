@@ -89,16 +89,20 @@ def test_the_configured_policy_acting_through_env_is_the_plugin_run_by_eval(near
     # policy_action() at every step is nearest_to_goal itself: the same episode as the
     # simulator runs it alone, decision for decision (same path length to the bit).
     env = pegnav.Env(nearest_config, difficulty="easy")
-    lengths = []
-    for _ in range(2):
-        env.reset(seed=5)
+    for seed in (5, 6):
+        env.reset(seed=seed)
+        steps = 0
         while True:
             _, _, terminated, truncated, info = env.step(env.policy_action())
+            steps += 1
             if terminated or truncated:
-                lengths.append((info["path_length"], info["steps"], info["decisions"]))
                 break
-    assert lengths[0] == lengths[1]
-    assert info["success"]
+        alone = env.run_policy(seed=seed)  # the same episode, the C++ loop alone
+        assert info["success"] and alone["success"]
+        assert alone["map"] == info["map"] and alone["seed"] == seed
+        assert alone["path_length"] == info["path_length"]
+        assert (alone["steps"], alone["decisions"]) == (info["steps"], info["decisions"])
+        assert alone["decision"] == steps  # the policy was asked once per Env step
 
 
 def test_reset_mid_episode_and_seed_sequence(nearest_config):
