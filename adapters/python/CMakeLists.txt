@@ -42,4 +42,21 @@ if(PEGNAV_BUILD_TESTS)
   set_tests_properties(python:pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PEGNAV_PLUGIN_PATH="
     TIMEOUT 900)
+  # The examples (examples/python), short runs.
+  set(_ex ${PROJECT_SOURCE_DIR}/examples/python)
+  add_test(NAME examples:python_random_env
+           COMMAND ${Python_EXECUTABLE} ${_ex}/random_env.py --episodes 2 --difficulty easy)
+  add_test(NAME examples:python_own_simulator COMMAND ${Python_EXECUTABLE} ${_ex}/own_simulator.py)
+  set_tests_properties(examples:python_random_env PROPERTIES PASS_REGULAR_EXPRESSION "SPL")
+  set_tests_properties(examples:python_own_simulator PROPERTIES PASS_REGULAR_EXPRESSION ": reached")
+  set(_ex_tests examples:python_random_env examples:python_own_simulator)
+  if(PEGNAV_WITH_TORCH)  # the learned plugin exists only with LibTorch
+    add_test(NAME examples:python_learned_vs_env
+             COMMAND ${Python_EXECUTABLE} ${_ex}/learned_vs_env.py --episodes 3 --difficulty easy)
+    set_tests_properties(examples:python_learned_vs_env PROPERTIES
+      PASS_REGULAR_EXPRESSION "learned +SR [0-9.]+ +SPL")
+    list(APPEND _ex_tests examples:python_learned_vs_env)
+  endif()
+  set_tests_properties(${_ex_tests} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PEGNAV_PLUGIN_PATH=" TIMEOUT 600)
 endif()

@@ -34,31 +34,33 @@ def measure_env(**where):
     env = pegnav.Env(args.config, seed=0, **where)
     rng = np.random.default_rng(0)
     obs, _ = env.reset()
-    spent, done, episodes = 0.0, 0, 0
+    spent, cpu, done, episodes = 0.0, 0.0, 0, 0
     while done < args.decisions:
         a = int(rng.integers(len(obs["frontier_indices"])))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         obs, _, terminated, truncated, _ = env.step(a)
         spent += time.perf_counter() - t0
+        cpu += time.process_time() - c0  # this process's threads: Python's and the episode's
         done += 1
         if terminated or truncated:
             episodes += 1
             obs, _ = env.reset()  # not timed
     env.close()
-    return spent / done, episodes
+    return spent / done, cpu / done, episodes
 
 
 def measure_alone(**where):
     """The same navigator and episodes with the random policy deciding in C++ (Env.run_policy):
     the simulator's own cost per policy decision, without Python or the handoff."""
     env = pegnav.Env(args.config, seed=0, overrides=["frontier_policy.plugin=random"], **where)
-    spent, done = 0.0, 0
+    spent, cpu, done = 0.0, 0.0, 0
     while done < args.decisions:
-        t0 = time.perf_counter()
-        info = env.run_policy()
+        t0, c0 = time.perf_counter(), time.process_time()
+        info = env.run_policy()  # includes the episode's start (shortest paths on the truth)
         spent += time.perf_counter() - t0
+        cpu += time.process_time() - c0
         done += info["decision"]
-    return spent / done
+    return spent / done, cpu / done
 
 
 def measure_vector(**where):
@@ -67,13 +69,13 @@ def measure_vector(**where):
     rng = np.random.default_rng(0)
     obs, _ = venv.reset()
     steps = max(1, args.decisions // n)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(steps):  # finished environments reset inside step (timed)
         actions = [int(rng.integers(len(o["frontier_indices"]))) for o in obs]
         obs, _, _, _, _ = venv.step(actions)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     venv.close()
-    return wall / (steps * n), n
+    return wall / (steps * n), cpu / (steps * n), n
 
 
 sources = [(f"generated {args.difficulty}", {"difficulty": args.difficulty})]
@@ -85,14 +87,15 @@ if GOAL_MAPS.is_dir():
 cores = os.cpu_count() or 1
 print(f"config {pathlib.Path(args.config).name}, {args.decisions} decisions per row, "
       f"{cores} cores, load average {os.getloadavg()[0]:.2f}")
-print("| maps | Env.step per decision | episodes | C++ alone per decision | "
-      "VectorEnv.step per decision (n) | per core |")
+print("Per decision, wall / CPU time (CPU: all threads of the process, i.e. the core-time a "
+      "decision costs).")
+print("| maps | Env.step | C++ alone (run_policy) | VectorEnv.step (n) | VectorEnv wall x cores | episodes |")
 print("|---|---|---|---|---|---|")
+ms = lambda x: f"{x * 1e3:.3f}"
 for label, where in sources:
-    per, episodes = measure_env(**where)
-    alone = measure_alone(**where)
-    vper, n = measure_vector(**where)
-    per_core = vper * min(n, cores)
-    print(f"| {label} | {per * 1e3:.3f} ms | {episodes} | {alone * 1e3:.3f} ms | "
-          f"{vper * 1e3:.3f} ms ({n}) | {per_core * 1e3:.3f} ms |")
+    per, per_cpu, episodes = measure_env(**where)
+    alone, alone_cpu = measure_alone(**where)
+    vper, vcpu, n = measure_vector(**where)
+    print(f"| {label} | {ms(per)} / {ms(per_cpu)} ms | {ms(alone)} / {ms(alone_cpu)} ms | "
+          f"{ms(vper)} / {ms(vcpu)} ms ({n}) | {ms(vper * min(n, cores))} ms | {episodes} |")
 print(f"load average at the end {os.getloadavg()[0]:.2f}")
