@@ -648,6 +648,13 @@ PYBIND11_MODULE(_pegnav, m) {
       }, "(min_x, min_y, max_x, max_y) of the grid, in metres")
       .def_property_readonly("grid", [](const World& w) { return grid_array(w.s.ground_truth); },
                              "H x W uint8 (row y, column x): 0 free, 1 occupied, 2 unknown")
+      .def("save",
+           [](const World& w, const std::filesystem::path& file) {
+             if (w.s.goals.empty()) throw py::value_error("save: the world has no goal");
+             unwrap(write_dungeon_png(file, w.s.ground_truth, w.s.start.position(),
+                                      w.s.goals.front()));
+           }, "file"_a,
+           "Writes the map as a dungeon PNG (the dataset's colours, start and target blocks).")
       .def("collides",
            [](const World& w, py::object p, double radius) {
              return disc_collides(w.s.ground_truth, point_of(p, "point"), radius);

@@ -149,3 +149,20 @@ def test_vector_env_steps_all_and_resets_finished_ones(nearest_config):
             break
     assert ended >= 3
     venv.close()
+
+
+def test_env_on_map_files(nearest_config, tmp_path):
+    # A folder of dungeon PNGs (written here from generated maps), taken in natural order.
+    for seed in (1, 2, 10):
+        pegnav.sim.generate("easy", seed).save(str(tmp_path / f"map_{seed}.png"))
+    env = pegnav.Env(nearest_config, maps=str(tmp_path))
+    names = []
+    for seed in range(3):
+        obs, info = env.reset(seed=seed)
+        names.append(info["map"].rsplit("/", 1)[-1])
+        while True:
+            obs, _, terminated, truncated, info = env.step(env.policy_action())
+            if terminated or truncated:
+                break
+        assert info["success"], info["reason"]
+    assert names == ["map_1.png", "map_2.png", "map_10.png"]
