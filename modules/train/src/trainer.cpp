@@ -113,8 +113,8 @@ struct Rollout {
 };
 
 /// Rewards of an episode's decisions (see trainer.hpp; the formula is nav/reward.hpp's, which
-/// pegnav.Env shares). A decision's execution lasts until the
-/// next decision (or the end); the last one collects r_arrival on success. When the episode did
+/// pegnav.Env shares). A decision's execution lasts until the next decision (or the end); the
+/// last one collects r_arrival on success. When the episode did
 /// not reach the goal, the last decision has no successor to bootstrap from and is dropped.
 /// `potential` (empty: no shaping) holds Phi at each decision; Phi is 0 at the goal.
 Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision>& log,
