@@ -53,9 +53,13 @@ if(PEGNAV_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
+# Adapters: the ROS node (built when Debian's ROS packages are found).
+add_subdirectory(adapters/ros)
+
 # Everything that loads plugins at run time depends on all of them being built.
 get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
-foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop)
+foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop pegnav_ros_node
+           ros_bridge_tests)
   if(TARGET ${_t})
     add_dependencies(${_t} ${_plugins})
   endif()

@@ -58,6 +58,50 @@ if(PEGNAV_WITH_TORCH)
                  "LibTorch (or configure with -DPEGNAV_WITH_TORCH=OFF for a light core)")
 endif()
 
+# ROS 1 (optional): the ROS node in adapters/ros is built when Debian's ROS packages are found
+# (scripts/deps installs them). Debian's message packages ship catkin CMake files that need
+# catkin itself, so the headers are found directly and roscpp / tf2_ros through pkg-config.
+option(PEGNAV_WITH_ROS "Build the ROS 1 node (adapters/ros) when Debian's ROS packages are found" ON)
+set(PEGNAV_ROS_FOUND OFF)
+if(PEGNAV_WITH_ROS)
+  set(_pegnav_ros_missing "")
+  if(PkgConfig_FOUND)
+    pkg_check_modules(PEGNAV_ROSCPP QUIET IMPORTED_TARGET roscpp tf2_ros)
+  endif()
+  if(NOT PEGNAV_ROSCPP_FOUND)
+    list(APPEND _pegnav_ros_missing libroscpp-dev libtf2-ros-dev)
+  endif()
+  foreach(_pair "sensor_msgs/LaserScan.h=libsensor-msgs-dev" "nav_msgs/Odometry.h=libnav-msgs-dev"
+                "geometry_msgs/PoseStamped.h=libgeometry-msgs-dev"
+                "visualization_msgs/MarkerArray.h=libvisualization-msgs-dev"
+                "std_msgs/String.h=libstd-msgs-dev")
+    string(REPLACE "=" ";" _pair "${_pair}")
+    list(GET _pair 0 _header)
+    list(GET _pair 1 _pkg)
+    string(MAKE_C_IDENTIFIER "PEGNAV_ROS_${_header}" _var)
+    find_path(${_var} ${_header})
+    if(NOT ${_var})
+      list(APPEND _pegnav_ros_missing ${_pkg})
+    endif()
+  endforeach()
+  # The node's test starts a real master and the node through its launch file.
+  find_program(PEGNAV_ROSMASTER rosmaster)
+  find_program(PEGNAV_ROSLAUNCH roslaunch)
+  if(_pegnav_ros_missing)
+    list(JOIN _pegnav_ros_missing " " _m)
+    message(STATUS "pegnav: ROS 1 not found, the ROS node is not built. Install it with: "
+                   "apt-get install ${_m} python3-rosmaster (or run scripts/deps)")
+  else()
+    set(PEGNAV_ROS_FOUND ON)
+    add_library(pegnav_ros1 INTERFACE IMPORTED)
+    target_link_libraries(pegnav_ros1 INTERFACE PkgConfig::PEGNAV_ROSCPP)
+    if(NOT PEGNAV_ROSMASTER OR NOT PEGNAV_ROSLAUNCH)
+      message(STATUS "pegnav: rosmaster or roslaunch not found, the ROS node's test is not "
+                     "registered. Install them with: apt-get install python3-rosmaster python3-roslaunch")
+    endif()
+  endif()
+endif()
+
 if(PEGNAV_MISSING)
   list(JOIN PEGNAV_MISSING " " _pegnav_missing)
   message(FATAL_ERROR "pegnav: missing dependencies. Run: apt-get install ${_pegnav_missing}")
