@@ -65,12 +65,15 @@ set_target_properties(pegnav_ros_sim_robot PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests CXX_STANDARD 17)
 pegnav_warnings(pegnav_ros_sim_robot)
 
+# The node against a real master (test/ros_node_test.sh): the pose from /odom, and from TF.
 if(PEGNAV_ROSMASTER AND PEGNAV_ROSLAUNCH)
-  add_test(NAME ros:node_against_master
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_node_test.sh
-                   ${PEGNAV_ROSLAUNCH} $<TARGET_FILE:pegnav_ros_sim_robot>
-                   ${PEGNAV_ROSMASTER} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_test.yaml
-                   ${PROJECT_BINARY_DIR}/share)
-  set_tests_properties(ros:node_against_master PROPERTIES
-    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" LABELS ros TIMEOUT 120 PROCESSORS 2)
+  foreach(_pose odom tf)
+    add_test(NAME ros:node_against_master_${_pose}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_node_test.sh
+                     ${PEGNAV_ROSLAUNCH} $<TARGET_FILE:pegnav_ros_sim_robot>
+                     ${PEGNAV_ROSMASTER} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_test.yaml
+                     ${PROJECT_BINARY_DIR}/share ${_pose})
+    set_tests_properties(ros:node_against_master_${_pose} PROPERTIES
+      ENVIRONMENT "PEGNAV_PLUGIN_PATH=" LABELS ros TIMEOUT 120 PROCESSORS 2)
+  endforeach()
 endif()

@@ -11,12 +11,14 @@
 #      no collision (the sim robot exits 0 only then).
 # Master, nodes and the port are torn down at the end, also when a step fails (trap): every
 # process runs in its own process group, which is terminated, then killed.
-# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE
+# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE [tf]
 #   SHARE: the build tree's share/ folder, which holds the ROS package folder pegnav/.
+#   tf: the node takes the robot's pose from the TF map -> base_link (use_tf) instead of /odom.
 set -euo pipefail
 roslaunch_exe=$1 sim_exe=$2 rosmaster_exe=$3
 # roslaunch runs its nodes in ROS_HOME: every path it passes on must be absolute.
-config=$(realpath "$4") share=$(realpath "$5")
+config=$(realpath "$4") share=$(realpath "$5") use_tf=false
+[ "${6:-}" = tf ] && use_tf=true
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/pegnav-ros-test.XXXXXX")
 groups=()
@@ -63,9 +65,11 @@ trap 'exit 130' INT TERM
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # Starts "$@" in its own process group (setsid), output in $work/<name>.log; sets $last_pid.
+# `timeout` ends it after 110 s even if this script is killed without running its trap (ctest's
+# own limit is 120 s).
 start() {
   local name=$1; shift
-  setsid "$@" >"$work/$name.log" 2>&1 &
+  setsid timeout -k 5 110 "$@" >"$work/$name.log" 2>&1 &
   last_pid=$!
   groups+=("$last_pid")
 }
@@ -100,11 +104,12 @@ echo "task: $task"
 read -r _ x0 y0 x1 y1 _ <<<"$task"
 
 # The launch file's node is `required`: roslaunch ends when the node dies, so its pid tells.
-start node "$roslaunch_exe" pegnav pegnav.launch config:="$config" extent:="$x0 $y0 $x1 $y1"
+start node "$roslaunch_exe" pegnav pegnav.launch config:="$config" extent:="$x0 $y0 $x1 $y1" \
+  use_tf:="$use_tf"
 node_pid=$last_pid
 node_up() { kill -0 "$node_pid" 2>/dev/null || fail "the node exited at start"; grep -q "navigator from" "$work/node.log"; }
 wait_for 20 node_up || fail "the node did not start"
-echo "node running"
+echo "node running (use_tf: $use_tf)"
 
 state="$work/robot.state"
 sim=("$sim_exe" "${map[@]}" _rate:=50 _dt:=0.1 _state_file:="$state" _timeout:=60)

@@ -3,7 +3,8 @@
 // differential-drive model (a move that would hit a wall is counted and not carried out), and
 // publishes /scan, /odom and the TF map -> base_link. It sends the map's goal on
 // /move_base_simple/goal and exits when /pegnav/status says the navigation ended:
-//   0  reached, within the goal tolerance, without a collision;  1  anything else.
+//   0  reached, within the goal tolerance, without a collision, and (`~check_outputs`) at least
+//      one plan on /pegnav/plan and one roadmap on /pegnav/graph received;  1  anything else.
 // Each tick advances `~dt` simulated seconds and ticks run at `~rate` per wall second, so the
 // robot may run faster than real time. `~state_file` keeps the robot's state, so that a
 // restarted robot (`~resume`) goes on where the killed one stopped.
@@ -22,10 +23,12 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "sim_world.hpp"
 
@@ -133,15 +136,31 @@ int main(int argc, char** argv) {
     cmd = {m->linear.x, m->angular.z};
     cmd_received = wall();
   });
+  // The node's other outputs: plans with a path, marker arrays with a roadmap.
+  int plans = 0, graphs = 0;
+  auto plan_sub = nh.subscribe<nav_msgs::Path>("/pegnav/plan", 5, [&](const nav_msgs::Path::ConstPtr& m) {
+    plans += m->poses.size() >= 2 && m->header.frame_id == "map";
+  });
+  auto graph_sub = nh.subscribe<visualization_msgs::MarkerArray>(
+      "/pegnav/graph", 2, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        for (const auto& k : m->markers)
+          if (k.ns == "roadmap" && k.type == visualization_msgs::Marker::LINE_LIST &&
+              !k.points.empty()) {
+            ++graphs;
+            break;
+          }
+      });
+  const bool check_outputs = pnh.param("check_outputs", true);
   int exit_code = -1;
   auto status_sub = nh.subscribe<std_msgs::String>("/pegnav/status", 10, [&](const std_msgs::String::ConstPtr& m) {
     const bool reached = m->data.rfind("reached", 0) == 0, failed = m->data.rfind("failed", 0) == 0;
     if (!reached && !failed) return;
     const double d = world->distance_to_goal(s.pose);
     std::printf("sim: '%s' at t = %.1f s (simulated), %.1f m driven, %.2f m from the goal, %d "
-                "collisions\n",
-                m->data.c_str(), s.t, s.travelled, d, s.collisions);
-    exit_code = reached && d <= tolerance + 0.05 && s.collisions == 0 ? 0 : 1;
+                "collisions; received %d plans and %d roadmap marker arrays\n",
+                m->data.c_str(), s.t, s.travelled, d, s.collisions, plans, graphs);
+    const bool outputs = !check_outputs || (plans > 0 && graphs > 0);
+    exit_code = reached && d <= tolerance + 0.05 && s.collisions == 0 && outputs ? 0 : 1;
   });
   if (pnh.param("send_goal", true)) {
     goal_pub = nh.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1, true);
