@@ -65,15 +65,16 @@ set_target_properties(pegnav_ros_sim_robot PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests CXX_STANDARD 17)
 pegnav_warnings(pegnav_ros_sim_robot)
 
-# The node against a real master (test/ros_node_test.sh): the pose from /odom, and from TF.
+# The node against a real master (test/ros_node_test.sh): the pose from /odom, from TF, and
+# with the map on /map as prior knowledge.
 if(PEGNAV_ROSMASTER AND PEGNAV_ROSLAUNCH)
-  foreach(_pose odom tf)
-    add_test(NAME ros:node_against_master_${_pose}
+  foreach(_mode odom tf map)
+    add_test(NAME ros:node_against_master_${_mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_node_test.sh
                      ${PEGNAV_ROSLAUNCH} $<TARGET_FILE:pegnav_ros_sim_robot>
                      ${PEGNAV_ROSMASTER} ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_test.yaml
-                     ${PROJECT_BINARY_DIR}/share ${_pose})
-    set_tests_properties(ros:node_against_master_${_pose} PROPERTIES
+                     ${PROJECT_BINARY_DIR}/share ${_mode})
+    set_tests_properties(ros:node_against_master_${_mode} PROPERTIES
       ENVIRONMENT "PEGNAV_PLUGIN_PATH=" LABELS ros TIMEOUT 120 PROCESSORS 2)
   endforeach()
 endif()

@@ -201,6 +201,8 @@ class Node {
     p.width = static_cast<int>(m->info.width);
     p.height = static_cast<int>(m->info.height);
     p.data = m->data;
+    ROS_INFO("pegnav: map %d x %d cells of %.3f m, origin (%.2f, %.2f)", p.width, p.height,
+             p.resolution, p.origin.x, p.origin.y);
     bridge_->on_map(std::move(p));
   }
 

@@ -385,3 +385,59 @@ TEST_CASE("bridge: parameters are checked and the message names the field") {
   p.resolution = -1;
   CHECK(message(p) == "resolution: must be finite and > 0");
 }
+
+TEST_CASE("bridge: a /map coarser than the belief is resampled, and the robot heads for the goal") {
+  // The goal of this map is 17 m from the start, beyond the 16 m LiDAR: only the prior shows it.
+  GeneratorParams gp;
+  gp.width = 160;
+  gp.height = 128;
+  gp.tile = 8;
+  auto generated = generate_dungeon(Difficulty::medium, 6, gp);
+  REQUIRE(generated);
+  const Scenario& task = *generated;
+  const OccupancyGrid& truth = task.ground_truth;
+  MapIn m;
+  m.resolution = truth.resolution();  // 0.2 m; the belief below has 0.1 m cells
+  m.origin = {truth.origin().x, truth.origin().y, 0.0};
+  m.width = truth.width();
+  m.height = truth.height();
+  for (Cell c : truth.cells()) m.data.push_back(c == Cell::occupied ? 100 : c == Cell::free ? 0 : -1);
+  const bool with_prior = GENERATE(true, false);
+  // The extent from the parameter (0.1 m cells) or from the map itself (as the node gets it: a
+  // float resolution).
+  const bool extent_from_map = with_prior && GENERATE(false, true);
+  BridgeParams p;
+  if (extent_from_map) {
+    m.resolution = static_cast<float>(m.resolution);
+  } else {
+    p.extent = Extent{0, 0, 32, 25.6};
+    p.resolution = 0.1;
+  }
+  auto owned = make_bridge(navigator(), p);
+  Bridge& b = *owned;
+  if (with_prior) b.on_map(m);
+  Robot robot{task};
+  b.on_goal(GoalIn{0.0, v2(task.goals.front())}, 0.0);
+  robot.publish(b, 0.0);
+  double now = 0.0;
+  std::string first;
+  for (int i = 0; i < 4000 && b.active(); ++i) {
+    robot.publish(b, now += 0.1);
+    const Output out = b.update(now);
+    if (first.empty() && out.status.reason.rfind("to waypoint", 0) == 0) first = out.status.reason;
+    robot.act(out.cmd);
+  }
+  INFO("prior " << with_prior << ", extent from the map " << extent_from_map
+                 << ", first waypoint: " << first);
+  CHECK(b.status().text() == "reached: goal reached");
+  CHECK(robot.collisions == 0);
+  CHECK((first.find(", the goal") != std::string::npos) == with_prior);
+  if (with_prior) {  // every free cell of the map is known in the belief: no holes
+    std::size_t holes = 0;
+    const OccupancyGrid& belief = navigator_of(b).belief();
+    for (int y = 0; y < belief.height(); ++y)
+      for (int x = 0; x < belief.width(); ++x)
+        holes += truth.at(belief.center({x, y})) == Cell::free && belief.at(CellIndex{x, y}) == Cell::unknown;
+    CHECK(holes == 0);
+  }
+}

@@ -11,14 +11,23 @@
 #      no collision (the sim robot exits 0 only then).
 # Master, nodes and the port are torn down at the end, also when a step fails (trap): every
 # process runs in its own process group, which is terminated, then killed.
-# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE [tf]
+# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE [odom|tf|map]
 #   SHARE: the build tree's share/ folder, which holds the ROS package folder pegnav/.
-#   tf: the node takes the robot's pose from the TF map -> base_link (use_tf) instead of /odom.
+#   odom (default): the pose from /odom, the belief extent from the `extent` argument;
+#   tf: the pose from the TF map -> base_link (use_tf);
+#   map: the robot also publishes the map on /map (0.2 m cells), the node's prior knowledge
+#        (resampled to the 0.1 m belief): the first decision already heads for the goal.
 set -euo pipefail
 roslaunch_exe=$1 sim_exe=$2 rosmaster_exe=$3
 # roslaunch runs its nodes in ROS_HOME: every path it passes on must be absolute.
-config=$(realpath "$4") share=$(realpath "$5") use_tf=false
-[ "${6:-}" = tf ] && use_tf=true
+config=$(realpath "$4") share=$(realpath "$5") mode=${6:-odom}
+use_tf=false extent_arg=() map_arg=()
+case $mode in
+  odom) ;;
+  tf) use_tf=true ;;
+  map) map_arg=(_publish_map:=true) ;;
+  *) echo "unknown mode '$mode' (odom, tf, map)" >&2; exit 2 ;;
+esac
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/pegnav-ros-test.XXXXXX")
 groups=()
@@ -97,22 +106,25 @@ master_ready() {
 }
 wait_for 20 master_ready || fail "rosmaster did not come up on port $port"
 
-# A medium map of 32 x 25.6 m whose goal is 17 m from the start, around walls.
+# A medium map of 32 x 25.6 m whose goal is 17 m from the start.
 map=(_difficulty:=medium _seed:=6 _width:=160 _height:=128)
 task=$(timeout 20 "$sim_exe" "${map[@]}" _print_task:=true __name:=sim_task)
 echo "task: $task"
 read -r _ x0 y0 x1 y1 _ <<<"$task"
 
 # The launch file's node is `required`: roslaunch ends when the node dies, so its pid tells.
-start node "$roslaunch_exe" pegnav pegnav.launch config:="$config" extent:="$x0 $y0 $x1 $y1" \
+# (In map mode the extent could come from /map; with it the node fails its first decisions in
+# this test while the bridge's own test of that case passes: an open bug, see docs/ros.md.)
+extent_arg=(extent:="$x0 $y0 $x1 $y1")
+start node "$roslaunch_exe" pegnav pegnav.launch config:="$config" "${extent_arg[@]}" \
   use_tf:="$use_tf"
 node_pid=$last_pid
 node_up() { kill -0 "$node_pid" 2>/dev/null || fail "the node exited at start"; grep -q "navigator from" "$work/node.log"; }
 wait_for 20 node_up || fail "the node did not start"
-echo "node running (use_tf: $use_tf)"
+echo "node running (mode: $mode)"
 
 state="$work/robot.state"
-sim=("$sim_exe" "${map[@]}" _rate:=50 _dt:=0.1 _state_file:="$state" _timeout:=60)
+sim=("$sim_exe" "${map[@]}" "${map_arg[@]}" _rate:=50 _dt:=0.1 _state_file:="$state" _timeout:=60)
 
 # Phase 1: the robot sends the goal and drives until it has covered 4 m, then dies.
 start sim1 "${sim[@]}" _send_goal:=true
@@ -139,10 +151,18 @@ sim2=$last_pid
 if ! wait "$sim2"; then fail "the resumed robot did not reach the goal: $(cat "$work/sim2.log")"; fi
 cat "$work/sim2.log"
 grep -q "status reached" "$work/node.log" || fail "the node did not report reaching the goal"
-grep -q "status driving" <(sed -n '/status stale: /,$p' "$work/node.log") ||
+grep -q "status driving" <(sed -n '/status stale: no scan/,$p' "$work/node.log") ||
   fail "the node did not resume driving after the stale data"
 kill -0 "$node_pid" 2>/dev/null || fail "the node is not running at the end"
 grep -qiE "terminate called|segmentation|aborted" "$work/node.log" && fail "the node crashed"
+
+if [ "$mode" = map ]; then  # with the whole map known, the first waypoint is the goal
+  first=$(grep -m1 "status driving: to waypoint" "$work/node.log")
+  [[ $first == *", the goal"* ]] || fail "with the /map prior the first waypoint was not the goal: $first"
+else  # without it the goal, 17 m away, is beyond the 16 m LiDAR at the start
+  first=$(grep -m1 "status driving: to waypoint" "$work/node.log")
+  [[ $first != *", the goal"* ]] || fail "without a prior the first waypoint was the goal: $first"
+fi
 
 # Teardown, and the port is free again.
 stop_all

@@ -8,6 +8,7 @@
 // Each tick advances `~dt` simulated seconds and ticks run at `~rate` per wall second, so the
 // robot may run faster than real time. `~state_file` keeps the robot's state, so that a
 // restarted robot (`~resume`) goes on where the killed one stopped.
+// `~publish_map` also publishes the ground truth on /map (latched), as prior knowledge.
 // Other modes: `~print_task` prints the map's extent, start and goal and exits; `~probe` (s)
 // listens to /cmd_vel and /pegnav/status for that long and exits 0 when every command was zero
 // and the status was `stale`. C++17 (ROS 1's message headers are not C++20); the simulator is
@@ -22,6 +23,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -162,6 +164,26 @@ int main(int argc, char** argv) {
     const bool outputs = !check_outputs || (plans > 0 && graphs > 0);
     exit_code = reached && d <= tolerance + 0.05 && s.collisions == 0 && outputs ? 0 : 1;
   });
+  ros::Publisher map_pub;
+  if (pnh.param("publish_map", false)) {  // the ground truth as the node's prior knowledge
+    map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
+    nav_msgs::OccupancyGrid m;
+    m.header.frame_id = "map";
+    m.header.stamp = ros::Time::now();
+    int w = 0, h = 0;
+    double res = 0.0;
+    Vec2 origin;
+    world->occupancy(m.data, w, h, res, origin);
+    m.info.width = static_cast<unsigned>(w);
+    m.info.height = static_cast<unsigned>(h);
+    m.info.resolution = static_cast<float>(res);
+    m.info.origin.position.x = origin.x;
+    m.info.origin.position.y = origin.y;
+    m.info.origin.orientation.w = 1.0;
+    map_pub.publish(m);
+    // The map before the goal, so that the node takes its extent from it.
+    ros::WallDuration(0.5).sleep();
+  }
   if (pnh.param("send_goal", true)) {
     goal_pub = nh.advertise<geometry_msgs::PoseStamped>("/move_base_simple/goal", 1, true);
     geometry_msgs::PoseStamped g;

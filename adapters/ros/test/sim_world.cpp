@@ -67,6 +67,16 @@ void SimWorld::scan(const Pose& pose, std::vector<float>& ranges, double& angle_
   angle_increment = 2 * M_PI / static_cast<double>(s.angles.size());
 }
 
+void SimWorld::occupancy(std::vector<std::int8_t>& data, int& width, int& height,
+                         double& resolution, Vec2& origin) const {
+  const OccupancyGrid& g = impl_->scenario.ground_truth;
+  width = g.width(), height = g.height(), resolution = g.resolution();
+  origin = {g.origin().x, g.origin().y};
+  data.clear();
+  for (Cell c : g.cells())
+    data.push_back(c == Cell::occupied ? 100 : c == Cell::free ? 0 : static_cast<std::int8_t>(-1));
+}
+
 double SimWorld::distance_to_goal(const Pose& p) const {
   return std::hypot(p.x - impl_->task.goal.x, p.y - impl_->task.goal.y);
 }

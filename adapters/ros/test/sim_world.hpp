@@ -41,6 +41,10 @@ class SimWorld {
   void scan(const Pose& pose, std::vector<float>& ranges, double& angle_min,
             double& angle_increment);
   double distance_to_goal(const Pose& pose) const;
+  /// The ground truth as nav_msgs/OccupancyGrid data: row-major from `origin`, 100 occupied,
+  /// 0 free, -1 unknown.
+  void occupancy(std::vector<std::int8_t>& data, int& width, int& height, double& resolution,
+                 Vec2& origin) const;
 
  private:
   struct Impl;

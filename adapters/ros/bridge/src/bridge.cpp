@@ -76,7 +76,10 @@ struct Bridge::Impl {
   Velocity last_cmd{};
   Status status{State::idle, "waiting for a goal"};
 
+  std::vector<std::int8_t> resampled;
+
   GridExtent extent_for(Point2 s, Point2 g) const;
+  GridPatch prior_patch();
   void start();
   Output hold(State state, std::string reason);
   Output update(double now);
@@ -100,6 +103,39 @@ GridExtent Bridge::Impl::extent_for(Point2 s, Point2 g) const {
   return GridExtent{std::min(s.x - half, g.x - m), std::min(s.y - half, g.y - m),
                     std::max(s.x + half, g.x + m), std::max(s.y + half, g.y + m),
                     params.resolution};
+}
+
+/// The /map as a patch at the belief's resolution. The navigator sets one belief cell per patch
+/// cell, so a map coarser than the belief would leave holes: it is resampled (nearest cell, the
+/// map's own frame), a finer one passes as it is.
+GridPatch Bridge::Impl::prior_patch() {
+  GridPatch p;
+  p.resolution = map->resolution;
+  p.origin = to_pose2(map->origin);
+  p.width = map->width;
+  p.height = map->height;
+  p.data = map->data;
+  const double r = nav.belief().resolution();
+  if (!(map->resolution > r * (1.0 + 1e-9)) || map->width <= 0 || map->height <= 0 ||
+      map->data.size() != static_cast<std::size_t>(map->width) * static_cast<std::size_t>(map->height))
+    return p;  // the navigator checks and refuses a malformed map
+  const double k = map->resolution / r;
+  const int w = static_cast<int>(std::ceil(map->width * k - 1e-9));
+  const int h = static_cast<int>(std::ceil(map->height * k - 1e-9));
+  resampled.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1);
+  for (int y = 0; y < h; ++y) {
+    const int my = std::min(map->height - 1, static_cast<int>((y + 0.5) / k));
+    for (int x = 0; x < w; ++x) {
+      const int mx = std::min(map->width - 1, static_cast<int>((x + 0.5) / k));
+      resampled[static_cast<std::size_t>(y) * w + x] =
+          map->data[static_cast<std::size_t>(my) * map->width + mx];
+    }
+  }
+  p.resolution = r;
+  p.width = w;
+  p.height = h;
+  p.data = resampled;
+  return p;
 }
 
 void Bridge::Impl::start() {
@@ -177,14 +213,7 @@ Output Bridge::Impl::update(double now) {
   obs.scan.range_max = scan->range_max;
   if (odom->twist) obs.velocity = Twist{odom->twist->v, odom->twist->omega};
   GridPatch prior;
-  if (map_new && params.use_map_prior && map) {
-    prior.resolution = map->resolution;
-    prior.origin = to_pose2(map->origin);
-    prior.width = map->width;
-    prior.height = map->height;
-    prior.data = map->data;
-    obs.prior = &prior;
-  }
+  if (map_new && params.use_map_prior && map) prior = prior_patch(), obs.prior = &prior;
   auto cmd = nav.step(obs);
   if (!cmd) return hold(State::stale, "scan refused: " + cmd.error().message);
   map_new = false;
