@@ -61,11 +61,13 @@ endif()
 if(PEGNAV_WITH_PYTHON AND pybind11_FOUND)
   add_subdirectory(adapters/python)
 endif()
+# The ROS node (docs/ros.md), built when Debian's ROS packages are found.
+add_subdirectory(adapters/ros)
 
 # Everything that loads plugins at run time depends on all of them being built.
 get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
 foreach(_t pegnav plugin_tests nav_tests pegnav_bench navigator_loop c_navigator_loop c_api_test
-           pegnav_python)
+           pegnav_python pegnav_ros_node ros_bridge_tests)
   if(TARGET ${_t})
     add_dependencies(${_t} ${_plugins})
   endif()
