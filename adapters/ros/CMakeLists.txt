@@ -68,7 +68,7 @@ pegnav_warnings(pegnav_ros_sim_robot)
 # The node against a real master (test/ros_node_test.sh): the pose from /odom, from TF, and
 # with the map on /map as prior knowledge.
 if(PEGNAV_ROSMASTER AND PEGNAV_ROSLAUNCH)
-  foreach(_mode odom tf map)
+  foreach(_mode odom tf map map_extent)
     add_test(NAME ros:node_against_master_${_mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_node_test.sh
                      ${PEGNAV_ROSLAUNCH} $<TARGET_FILE:pegnav_ros_sim_robot>

@@ -63,8 +63,10 @@ struct Robot {
     lidar.scan_into(task.ground_truth, pose, {}, rng, scan);
     ScanIn s;
     s.stamp = stamp;
-    s.angle_min = scan.angles.front();
-    s.angle_increment = 2 * M_PI / static_cast<double>(scan.angles.size());
+    // float32 as in sensor_msgs/LaserScan (with double angles the /map test below passed while
+    // the node failed).
+    s.angle_min = static_cast<float>(scan.angles.front());
+    s.angle_increment = static_cast<float>(2 * M_PI / static_cast<double>(scan.angles.size()));
     s.range_min = 0.0;
     s.range_max = 16.0;
     for (std::size_t i = 0; i < scan.ranges.size(); ++i)
@@ -283,6 +285,7 @@ TEST_CASE("bridge: the belief extent comes from the parameter, the map, or the s
     CHECK(g.origin().y == Approx(-4));
     CHECK(g.extent_x() == Approx(40).margin(0.2));
     CHECK(g.extent_y() == Approx(30).margin(0.2));
+    CHECK(g.resolution() == Approx(0.1));  // ~resolution, not the map's
   }
   {
     BridgeParams p;
@@ -321,7 +324,7 @@ TEST_CASE("bridge: a /map is the navigator's prior knowledge") {
   for (Cell c : navigator_of(b).belief().cells()) free_cells += c == Cell::free;
   std::size_t truth_free = 0;
   for (Cell c : truth.cells()) truth_free += c == Cell::free;
-  CHECK(free_cells == truth_free);
+  CHECK(free_cells == 4 * truth_free);  // the 0.2 m map in the 0.1 m belief (~resolution)
 }
 
 TEST_CASE("bridge: markers are the roadmap, the policy graph, the waypoint and the goal") {

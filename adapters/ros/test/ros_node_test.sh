@@ -11,12 +11,14 @@
 #      no collision (the sim robot exits 0 only then).
 # Master, nodes and the port are torn down at the end, also when a step fails (trap): every
 # process runs in its own process group, which is terminated, then killed.
-# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE [odom|tf|map]
+# Usage: ros_node_test.sh ROSLAUNCH SIM_ROBOT ROSMASTER CONFIG SHARE [odom|tf|map|map_extent]
 #   SHARE: the build tree's share/ folder, which holds the ROS package folder pegnav/.
 #   odom (default): the pose from /odom, the belief extent from the `extent` argument;
 #   tf: the pose from the TF map -> base_link (use_tf);
 #   map: the robot also publishes the map on /map (0.2 m cells), the node's prior knowledge
-#        (resampled to the 0.1 m belief): the first decision already heads for the goal.
+#        (resampled to the 0.1 m belief): the first decision already heads for the goal;
+#   map_extent: as map, but without the `extent` argument: the belief takes the box and the
+#        ~resolution cells (0.1 m). The first waypoint must be the goal too.
 set -euo pipefail
 roslaunch_exe=$1 sim_exe=$2 rosmaster_exe=$3
 # roslaunch runs its nodes in ROS_HOME: every path it passes on must be absolute.
@@ -25,8 +27,8 @@ use_tf=false extent_arg=() map_arg=()
 case $mode in
   odom) ;;
   tf) use_tf=true ;;
-  map) map_arg=(_publish_map:=true) ;;
-  *) echo "unknown mode '$mode' (odom, tf, map)" >&2; exit 2 ;;
+  map|map_extent) map_arg=(_publish_map:=true) ;;
+  *) echo "unknown mode '$mode' (odom, tf, map, map_extent)" >&2; exit 2 ;;
 esac
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/pegnav-ros-test.XXXXXX")
@@ -113,9 +115,7 @@ echo "task: $task"
 read -r _ x0 y0 x1 y1 _ <<<"$task"
 
 # The launch file's node is `required`: roslaunch ends when the node dies, so its pid tells.
-# (In map mode the extent could come from /map; with it the node fails its first decisions in
-# this test while the bridge's own test of that case passes: an open bug, see docs/ros.md.)
-extent_arg=(extent:="$x0 $y0 $x1 $y1")
+[ "$mode" = map_extent ] || extent_arg=(extent:="$x0 $y0 $x1 $y1")
 start node "$roslaunch_exe" pegnav pegnav.launch config:="$config" "${extent_arg[@]}" \
   use_tf:="$use_tf"
 node_pid=$last_pid
@@ -156,7 +156,7 @@ grep -q "status driving" <(sed -n '/status stale: no scan/,$p' "$work/node.log")
 kill -0 "$node_pid" 2>/dev/null || fail "the node is not running at the end"
 grep -qiE "terminate called|segmentation|aborted" "$work/node.log" && fail "the node crashed"
 
-if [ "$mode" = map ]; then  # with the whole map known, the first waypoint is the goal
+if [ "$mode" = map ] || [ "$mode" = map_extent ]; then  # with the whole map known, the first waypoint is the goal
   first=$(grep -m1 "status driving: to waypoint" "$work/node.log")
   [[ $first == *", the goal"* ]] || fail "with the /map prior the first waypoint was not the goal: $first"
 else  # without it the goal, 17 m away, is beyond the 16 m LiDAR at the start

@@ -88,10 +88,13 @@ struct Bridge::Impl {
 GridExtent Bridge::Impl::extent_for(Point2 s, Point2 g) const {
   if (const auto& e = params.extent) return {e->min_x, e->min_y, e->max_x, e->max_y, params.resolution};
   if (map && map->width > 0 && map->height > 0 && map->resolution > 0.0) {
-    // The map's bounding box in the map frame (its origin may be rotated).
+    // The map's bounding box in the map frame (its origin may be rotated), at `resolution`: at
+    // the map's own (float) cell size the roadmap sampled from the whole prior at once could
+    // leave the goal unreachable with no frontier left (the ROS test's map with float32 scan
+    // angles did), so the prior is resampled to the belief like with an explicit extent.
     const double c = std::cos(map->origin.theta), sn = std::sin(map->origin.theta);
     const double w = map->width * map->resolution, h = map->height * map->resolution;
-    GridExtent e{1e300, 1e300, -1e300, -1e300, map->resolution};
+    GridExtent e{1e300, 1e300, -1e300, -1e300, params.resolution};
     for (auto [lx, ly] : {std::pair{0.0, 0.0}, {w, 0.0}, {0.0, h}, {w, h}}) {
       const double x = map->origin.x + c * lx - sn * ly, y = map->origin.y + sn * lx + c * ly;
       e.min_x = std::min(e.min_x, x), e.max_x = std::max(e.max_x, x);

@@ -76,10 +76,10 @@ struct Extent {
 struct BridgeParams {
   double scan_timeout = 0.5;  ///< s since the last scan after which the robot is stopped
   double odom_timeout = 0.5;  ///< s since the last odometry after which the robot is stopped
-  /// The belief grid. When absent: the box of the last /map (at its resolution), else a square
+  /// The belief grid. When absent: the box of the last /map (at `resolution`), else a square
   /// of `extent_size` around the start, grown to hold the goal with `extent_margin` to spare.
   std::optional<Extent> extent;
-  double resolution = 0.1;      ///< m per belief cell (unless the extent comes from /map)
+  double resolution = 0.1;      ///< m per belief cell (also when the extent comes from /map)
   double extent_size = 100.0;   ///< m
   double extent_margin = 10.0;  ///< m
   bool use_map_prior = true;    ///< hand each /map to the navigator as prior knowledge
