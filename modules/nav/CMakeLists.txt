@@ -1,6 +1,6 @@
 pegnav_add_module(nav
   SOURCES src/compose.cpp src/navigator.cpp src/episode.cpp src/episode_io.cpp
-          src/episodes_csv.cpp src/eval.cpp src/eval_run.cpp src/files.cpp src/reward.cpp
+          src/csv.cpp src/episodes_csv.cpp src/eval.cpp src/eval_run.cpp src/files.cpp src/reward.cpp
   PUBLIC_DEPS pegnav::config pegnav::plugin pegnav::world pegnav::sim pegnav::roadmap
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json)
 

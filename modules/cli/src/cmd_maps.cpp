@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/mapgen/stats.hpp"
+#include "pegnav/nav/csv.hpp"
 #include "pegnav/world/map_io.hpp"
 
 namespace pegnav::cli {
@@ -72,7 +73,8 @@ void print_summary(const std::string& source, const StatsSummary& s, bool as_csv
   if (as_csv) {
     fmt::print("source,maps,statistic,mean,std\n");
     for (const auto& [name, m] : rows)
-      fmt::print("{},{},{},{:.4f},{:.4f}\n", source, s.count, name, m->mean, m->stddev);
+      fmt::print("{},{},{},{:.4f},{:.4f}\n", csv::field(source), s.count, name, m->mean,
+                 m->stddev);
     return;
   }
   fmt::print("{} ({} maps)\n{:<26}{:>10}{:>10}\n", source, s.count, "statistic", "mean", "std");
@@ -127,9 +129,9 @@ int run_stats(const StatsOpts& o) {
     std::ofstream f(o.csv);
     f << "map,free_fraction,geodesic_start_goal_m,geodesic_over_euclidean,dead_ends\n";
     for (std::size_t i = 0; i < all.size(); ++i)
-      f << fmt::format("{},{:.6f},{:.4f},{:.6f},{}\n", names[i], all[i].free_fraction,
-                       all[i].geodesic_start_goal_m, all[i].geodesic_over_euclidean,
-                       all[i].dead_ends);
+      f << fmt::format("{},{:.6f},{:.4f},{:.6f},{}\n", csv::field(names[i]),
+                       all[i].free_fraction, all[i].geodesic_start_goal_m,
+                       all[i].geodesic_over_euclidean, all[i].dead_ends);
     if (!f) return fail(make_error(Errc::io, "--csv " + o.csv + ": cannot write the file"));
   }
   print_summary(source, summarize(all), o.as_csv);

@@ -113,3 +113,27 @@ TEST_CASE("pegnav maps stats summarises generated maps and folders", "[mapgen][c
   fs::remove_all(dir);
   fs::remove(log);
 }
+
+TEST_CASE("pegnav maps stats quotes a map or folder name holding a comma or a quote",
+          "[mapgen][cli][csv]") {
+  const fs::path root = temp_dir("quoted"), log = temp_dir("log4");
+  const fs::path dir = root / "maps, \"round 2\"";
+  REQUIRE(run("maps generate --difficulty easy --count 1 --seed 3 --out '" + dir.string() + "'",
+              log) == 0);
+  fs::path png;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".png") png = e.path();
+  REQUIRE_FALSE(png.empty());
+  fs::rename(png, dir / "a,b \"c\".png");
+  const fs::path csv = root / "per_map.csv";
+  REQUIRE(run("maps stats --maps '" + dir.string() + "' --csv '" + csv.string() +
+                  "' --summary-csv",
+              log) == 0);
+  const std::string per_map = bytes(csv);
+  CHECK_THAT(per_map, Catch::Contains("\n\"a,b \"\"c\"\".png\",0."));
+  const std::string summary = bytes(log);
+  const std::string quoted_dir = "\"" + root.string() + "/maps, \"\"round 2\"\"\",1,";
+  CHECK_THAT(summary, Catch::Contains("\n" + quoted_dir + "free_fraction,"));
+  fs::remove_all(root);
+  fs::remove(log);
+}

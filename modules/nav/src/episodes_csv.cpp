@@ -1,5 +1,5 @@
-// episodes.csv: one line per episode, RFC 4180 quoting, and a reader that tells a torn last
-// line (an append cut short by a kill) from a damaged file.
+// episodes.csv: one line per episode, RFC 4180 quoting (nav/csv.hpp), and a reader that
+// tells a torn last line (an append cut short by a kill) from a damaged file.
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -8,62 +8,14 @@
 
 #include <fmt/core.h>
 
+#include "pegnav/nav/csv.hpp"
 #include "pegnav/nav/eval.hpp"
 
 namespace pegnav {
 
 namespace {
 
-std::string csv_field(std::string_view field) {
-  if (field.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(field);
-  std::string out = "\"";
-  for (char c : field) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + '"';
-}
-
 constexpr std::size_t pinned_columns = 20, all_columns = 22;
-
-/// Splits one record starting at `pos`; returns false when the text ends before its line end
-/// (an unfinished record). On success `pos` is past the '\n'.
-bool next_record(std::string_view text, std::size_t& pos, std::vector<std::string>& fields,
-                 bool& bad_quote) {
-  fields.assign(1, {});
-  bool in_quotes = false, after_quote = false;
-  bad_quote = false;
-  for (std::size_t i = pos; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_quotes) {
-      if (c != '"') {
-        fields.back() += c;
-      } else if (i + 1 < text.size() && text[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else {
-        in_quotes = false;
-        after_quote = true;
-      }
-      continue;
-    }
-    if (c == '\n') {
-      pos = i + 1;
-      return true;
-    }
-    if (c == ',') {
-      fields.emplace_back();
-      after_quote = false;
-    } else if (c == '"' && fields.back().empty() && !after_quote) {
-      in_quotes = true;
-    } else if (after_quote || c == '"') {
-      bad_quote = true;  // text after a closing quote, or a quote inside an unquoted field
-    } else {
-      fields.back() += c;
-    }
-  }
-  return false;
-}
 
 template <class T>
 bool number(const std::string& s, T& v) {
@@ -136,10 +88,10 @@ std::string episodes_csv_row(const EpisodeResult& r) {
   return fmt::format(
       "{},{},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f},{:.3f},{:.4f},{:.2f},{:.2f},"
       "{:.1f},{:.3f},{},{},{}\n",
-      r.episode, csv_field(r.map), r.seed, csv_field(r.policy), r.resolution_m, r.start.x,
+      r.episode, csv::field(r.map), r.seed, csv::field(r.policy), r.resolution_m, r.start.x,
       r.start.y, goal.x, goal.y, r.success ? 1 : 0, r.steps, r.decisions, r.path_length_m,
       r.shortest_length_m, r.spl, r.avg_map_nodes, r.explored_area_m2, r.wall_ms,
-      r.decision_ms_mean, r.collisions, to_string(r.status), csv_field(r.reason));
+      r.decision_ms_mean, r.collisions, to_string(r.status), csv::field(r.reason));
 }
 
 Result<EpisodesCsv> parse_episodes_csv(std::string_view text) {
@@ -162,13 +114,14 @@ Result<EpisodesCsv> parse_episodes_csv(std::string_view text) {
   std::size_t pos = eol + 1, line = 2;
   out.complete_bytes = pos;
   std::vector<std::string> fields;
-  for (bool bad_quote; pos < text.size(); ++line) {
+  for (; pos < text.size(); ++line) {
     std::size_t next = pos;
-    if (!next_record(text, next, fields, bad_quote)) {
+    const auto read = csv::next_record(text, next, fields);
+    if (read == csv::Read::unfinished) {
       out.torn = true;
       break;
     }
-    if (bad_quote)
+    if (read == csv::Read::bad_quote)
       return make_error(Errc::invalid_input, fmt::format("line {}: misplaced quote", line));
     if (fields.size() != columns)
       return make_error(Errc::invalid_input,

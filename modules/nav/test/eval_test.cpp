@@ -10,7 +10,10 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "pegnav/mapgen/generator.hpp"
+#include "pegnav/nav/csv.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/world/map_io.hpp"
 
 using namespace pegnav;
 namespace fs = std::filesystem;
@@ -338,4 +341,75 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   other = run_eval_in(o, registry(), dir.path / "part", run);
   REQUIRE_FALSE(other);
   CHECK_THAT(other.error().message, Catch::Contains("has changed since the run started"));
+}
+
+TEST_CASE("csv fields round-trip commas, quotes and line breaks", "[nav][csv]") {
+  const std::vector<std::string> fields = {"plain", "a,b", "say \"hi\"", "two\nlines",
+                                           "crlf\r\nend", "", "\"", ","};
+  std::string text;
+  for (int copy = 0; copy < 2; ++copy) {
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      text += (i ? "," : "") + csv::field(fields[i]);
+    text += copy ? "\r\n" : "\n";  // both line ends are read
+  }
+  CHECK(csv::field("plain") == "plain");
+  CHECK(csv::field("a,b") == "\"a,b\"");
+  CHECK(csv::field("say \"hi\"") == "\"say \"\"hi\"\"\"");
+  std::size_t pos = 0;
+  std::vector<std::string> got;
+  for (int copy = 0; copy < 2; ++copy) {
+    REQUIRE(csv::next_record(text, pos, got) == csv::Read::record);
+    CHECK(got == fields);
+  }
+  CHECK(pos == text.size());
+  std::size_t at = 0;
+  CHECK(csv::next_record("\"open,field\n", at, got) == csv::Read::unfinished);
+  CHECK(at == 0);
+  CHECK(csv::next_record("a\"b,c\n", at, got) == csv::Read::bad_quote);
+  at = 0;
+  CHECK(csv::next_record("\"a\"b,c\n", at, got) == csv::Read::bad_quote);
+}
+
+TEST_CASE("an eval over a maps folder whose name holds a comma and a quote resumes",
+          "[nav][eval][resume][csv]") {
+  Dir dir;
+  const fs::path maps = dir.path / "maps, \"set 2\"";
+  fs::create_directories(maps);
+  for (std::uint64_t seed : {3, 4}) {
+    auto s = generate_dungeon(Difficulty::easy, seed);
+    REQUIRE(s);
+    REQUIRE(write_dungeon_png(maps / fmt::format("m,{}.png", seed), s->ground_truth,
+                              s->start.position(), s->goals.front()));
+  }
+  const auto cfg = dir.write("greedy.yaml",
+                             "navigator:\n  fidelity: waypoint\n"
+                             "  graph_extractor: {plugin: path_extended}\n"
+                             "  frontier_policy: {plugin: nearest_to_goal}\n"
+                             "  motion_controller: {plugin: waypoint}\n");
+  EvalOptions o;
+  o.configs = {cfg};
+  o.maps_dir = maps;
+  o.jobs = 1;
+  o.progress = false;
+  EvalRunOptions run{"pegnav eval test", false, false};
+  auto whole = run_eval_in(o, registry(), dir.path / "whole", run);
+  if (!whole) FAIL(whole.error().message);
+  REQUIRE(whole->size() == 2);
+  CHECK_THAT((*whole)[0].map, Catch::Contains("maps, \"set 2\"/m,3.png"));
+  const std::string text = slurp(dir.path / "whole" / "episodes.csv");
+  CHECK_THAT(text, Catch::Contains("\"set 2\"\"/m,3.png\","));
+
+  // Killed after the first episode: the resumed run keeps it and adds the second.
+  fs::create_directories(dir.path / "part");
+  fs::copy(dir.path / "whole" / "eval.json", dir.path / "part" / "eval.json");
+  const auto first_row = text.find('\n', text.find('\n') + 1) + 1;
+  std::ofstream(dir.path / "part" / "episodes.csv") << text.substr(0, first_row);
+  run.resume = true;
+  auto resumed = run_eval_in(o, registry(), dir.path / "part", run);
+  if (!resumed) FAIL(resumed.error().message);
+  REQUIRE(resumed->size() == 2);
+  CHECK((*resumed)[0].map == (*whole)[0].map);
+  CHECK((*resumed)[1].map == (*whole)[1].map);
+  CHECK(stable_rows(dir.path / "part" / "episodes.csv") ==
+        stable_rows(dir.path / "whole" / "episodes.csv"));
 }

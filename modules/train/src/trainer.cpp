@@ -23,6 +23,7 @@
 #include "pegnav/core/random.hpp"
 #include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/nav/compose.hpp"
+#include "pegnav/nav/csv.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
 #include "pegnav/nav/files.hpp"
@@ -269,10 +270,12 @@ class Bar {
   bool enabled_, tty_;
 };
 
+/// The fields of one CSV line (RFC 4180 quoting, nav/csv.hpp); none when it is malformed.
+/// curves.csv is read line by line, so a map path holding a line break is not supported.
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> f;
-  std::stringstream ss(line);
-  for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+  std::size_t pos = 0;
+  if (csv::next_record(line + "\n", pos, f) != csv::Read::record) f.clear();
   return f;
 }
 
@@ -633,9 +636,9 @@ class Training {
       recent_success_ = prog_.episodes == 1 ? (r.result.success ? 1.0 : 0.0)
                                             : 0.95 * recent_success_ + 0.05 * r.result.success;
       curves_ << fmt::format("{},{},{},{:.4f},{},{},{},{:.3f},{:.4f},{:.5f},{},{:.1f}\n",
-                             prog_.episodes, r.result.seed, r.result.map, r.reward, r.result.steps,
-                             r.result.decisions, r.result.success ? 1 : 0, r.result.path_length_m,
-                             r.result.spl, agent_.alpha(), prog_.updates,
+                             prog_.episodes, r.result.seed, csv::field(r.result.map), r.reward,
+                             r.result.steps, r.result.decisions, r.result.success ? 1 : 0,
+                             r.result.path_length_m, r.result.spl, agent_.alpha(), prog_.updates,
                              wall0_ + seconds_since(t0_));
     }
     curves_.flush();
