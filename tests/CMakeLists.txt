@@ -8,6 +8,9 @@ set_tests_properties(cli:exit_codes_and_messages PROPERTIES ENVIRONMENT "PEGNAV_
 add_test(NAME cli:config_all_round_trip
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_all_test.sh $<TARGET_FILE:pegnav>)
 set_tests_properties(cli:config_all_round_trip PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+add_test(NAME cli:quiet_and_verbose
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/logging_test.sh $<TARGET_FILE:pegnav>)
+set_tests_properties(cli:quiet_and_verbose PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
 
 # The installed package: install into a temporary prefix, run the installed CLI there and after
 # moving the prefix, and build a project outside the tree against it (find_package, pkg-config,

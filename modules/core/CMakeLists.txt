@@ -1,5 +1,5 @@
 pegnav_add_module(core
-  SOURCES src/policy_input.cpp
+  SOURCES src/log.cpp src/policy_input.cpp
   PUBLIC_DEPS Eigen3::Eigen Boost::graph)
 
 pegnav_add_tests(core_tests

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "commands.hpp"
+#include "pegnav/core/log.hpp"
 #include "pegnav/config/config.hpp"
 #include "pegnav/nav/compose.hpp"
 
@@ -124,8 +125,8 @@ void add_config_command(CLI::App& app, Common& common, Action& action) {
         print_all(*cfg, *pipeline);
       else
         fmt::print("{}", to_yaml(*cfg));
-      for (const auto& n : pipeline->notes) fmt::print(stderr, "pegnav: note: {}\n", n);
-      fmt::print(stderr, "pegnav: {}: ok\n", o->config);
+      log_pipeline(*pipeline);
+      log::note(o->config + ": ok");
       return 0;
     };
   });

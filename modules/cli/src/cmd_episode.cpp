@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "pegnav/core/log.hpp"
 #include "pegnav/config/config.hpp"
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
@@ -59,7 +60,7 @@ int run_command(const Common& common, const RunOpts& o) {
   const Registry reg = load_registry(common);
   auto pipeline = compose(*cfg, reg);
   if (!pipeline) return fail(pipeline.error());
-  for (const auto& n : pipeline->notes) fmt::print(stderr, "pegnav: note: {}\n", n);
+  log_pipeline(*pipeline);
 
   EpisodeRequest req;
   req.seed = o.seed;
@@ -131,7 +132,7 @@ int run_command(const Common& common, const RunOpts& o) {
              r.shortest_length_m, r.spl, r.collisions);
   fmt::print("wrote {}/episode.json, trajectory.csv, trajectory.png\n", out.string());
   if (r.status == EpisodeStatus::error) {
-    fmt::print(stderr, "pegnav: error: {}\n", r.reason);
+    log::error(r.reason);
     return 1;
   }
   return r.success ? 0 : 1;
@@ -157,6 +158,7 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   o.episodes = c.episodes;
   o.seed = c.seed;
   o.jobs = c.jobs;
+  o.progress = !common.quiet;
   // Policies are labelled by the config's stem: two configs with one stem would mix.
   for (std::size_t i = 0; i < o.configs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -186,26 +188,26 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
 
 /// `pegnav train ARGS` runs `pegnav-train ARGS` from the same folder: the trainer links
 /// LibTorch, which `pegnav` itself does not load.
-int run_trainer(const std::vector<std::string>& args) {
+int run_trainer(const Common& common, const std::vector<std::string>& args) {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   const auto trainer = exe.parent_path() / "pegnav-train";
   if (ec || !std::filesystem::exists(trainer)) {
-    fmt::print(stderr,
-               "pegnav: error: train: this build has no trainer ({} is missing); configure with "
-               "-DPEGNAV_WITH_TORCH=ON (needs: apt-get install libtorch-dev)\n",
-               trainer.string());
+    log::error(fmt::format(
+        "train: this build has no trainer ({} is missing); configure with "
+        "-DPEGNAV_WITH_TORCH=ON (needs: apt-get install libtorch-dev)",
+        trainer.string()));
     return 2;
   }
   std::vector<std::string> storage{trainer.string()};
   storage.insert(storage.end(), args.begin(), args.end());
+  if (common.quiet) storage.emplace_back("--quiet");  // `pegnav --quiet train ...`
   std::vector<char*> argv;
   for (auto& a : storage) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::fflush(stdout);
   ::execv(trainer.c_str(), argv.data());
-  fmt::print(stderr, "pegnav: error: train: cannot run {}: {}\n", trainer.string(),
-             std::strerror(errno));
+  log::error(fmt::format("train: cannot run {}: {}", trainer.string(), std::strerror(errno)));
   return 2;
 }
 
@@ -274,9 +276,9 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
     // Everything after `train` goes to pegnav-train, --help included.
     cmd->prefix_command();
     cmd->set_help_flag();
-    cmd->callback([&action, cmd] {
+    cmd->callback([&common, &action, cmd] {
       auto args = cmd->remaining();
-      action = [args] { return run_trainer(args); };
+      action = [&common, args] { return run_trainer(common, args); };
     });
   }
 }

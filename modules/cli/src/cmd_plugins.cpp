@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "pegnav/core/log.hpp"
 #include "pegnav/core/version.hpp"
 
 namespace pegnav::cli {
@@ -50,12 +51,14 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action) {
         }
       }
       std::fflush(stdout);
-      for (const auto& pr : reg.problems()) fmt::print(stderr, "pegnav: warning: {}\n", pr.reason);
-      fmt::print(stderr, "host ABI {}.{}; {} plugin(s), {} refused", PEGNAV_ABI_MAJOR,
-                 PEGNAV_ABI_MINOR, reg.plugins().size(), reg.problems().size());
-      if (hidden > 0) fmt::print(stderr, ", {} test-only not listed (--all lists them)", hidden);
-      fmt::print(stderr, "\n");
-      for (const auto& dir : reg.searched()) fmt::print(stderr, "searched: {}\n", dir.string());
+      for (const auto& pr : reg.problems()) log::warning(pr.reason);
+      std::string summary = fmt::format("host ABI {}.{}; {} plugin(s), {} refused",
+                                        PEGNAV_ABI_MAJOR, PEGNAV_ABI_MINOR, reg.plugins().size(),
+                                        reg.problems().size());
+      if (hidden > 0)
+        summary += fmt::format(", {} test-only not listed (--all lists them)", hidden);
+      log::note(summary);
+      for (const auto& dir : reg.searched()) log::note("searched: " + dir.string());
       return 0;
     };
   });

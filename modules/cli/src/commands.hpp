@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pegnav/core/result.hpp"
+#include "pegnav/nav/compose.hpp"
 #include "pegnav/plugin/registry.hpp"
 
 namespace pegnav::cli {
@@ -17,6 +18,8 @@ namespace pegnav::cli {
 struct Common {
   std::vector<std::string> plugin_dirs;  ///< --plugin-path
   std::string command_line;              ///< as typed, for result files
+  bool quiet = false;                    ///< --quiet: errors only, no progress bar
+  bool verbose = false;                  ///< --verbose: debug messages too
 };
 
 using Action = std::function<int()>;
@@ -24,8 +27,11 @@ using Action = std::function<int()>;
 /// The registry over the default search path plus --plugin-path.
 Registry load_registry(const Common& common);
 
-/// Prints `error` to stderr and returns its exit code.
+/// Logs `error` (pegnav/core/log.hpp, stderr) and returns its exit code.
 int fail(const Error& error);
+
+/// Logs the notes compose made about a pipeline and, with --verbose, the plugins it holds.
+void log_pipeline(const Pipeline& pipeline);
 
 void add_plugins_command(CLI::App& app, Common& common, Action& action);
 void add_config_command(CLI::App& app, Common& common, Action& action);

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "pegnav/core/log.hpp"
 
 namespace pegnav::cli {
 
@@ -11,8 +12,18 @@ Registry load_registry(const Common& common) {
 }
 
 int fail(const Error& error) {
-  fmt::print(stderr, "pegnav: error: {}\n", error.message);
+  log::error(error.message);
   return exit_code(error.code);
+}
+
+void log_pipeline(const Pipeline& p) {
+  for (const auto& n : p.notes) log::note(n);
+  if (!log::enabled(log::Level::debug)) return;
+  for (const PluginInfo* i : {&p.map_source_info, &p.graph_extractor_info, &p.frontier_policy_info,
+                              &p.global_planner_info, &p.motion_controller_info})
+    if (!i->name.empty())
+      log::debug(fmt::format("{}: {} {} ({})", to_string(i->kind), i->name, i->version,
+                             i->file.string()));
 }
 
 }  // namespace pegnav::cli

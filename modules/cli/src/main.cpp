@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "pegnav/core/log.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pegnav - hierarchical graph-based goal-reaching in unknown environments"};
@@ -17,6 +18,13 @@ int main(int argc, char** argv) {
   app.add_option("--plugin-path", common.plugin_dirs,
                  "extra plugin directories (searched after the built-in one and "
                  "PEGNAV_PLUGIN_PATH)");
+  // On the main app and, through fallthrough, after any subcommand: `pegnav run ... --quiet`.
+  auto* quiet = app.add_flag("--quiet,-q", common.quiet,
+                             "print nothing on stderr but errors (no notes, no progress bar)");
+  app.add_flag("--verbose,-v", common.verbose,
+               "also print details: the plugins composed, the files read and written")
+      ->excludes(quiet);
+  app.fallthrough();
 
   std::function<int()> action;
   pegnav::cli::add_plugins_command(app, common, action);
@@ -30,5 +38,9 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
+  pegnav::log::set_sink(pegnav::log::stderr_sink());
+  pegnav::log::set_level(common.quiet     ? pegnav::log::Level::error
+                         : common.verbose ? pegnav::log::Level::debug
+                                          : pegnav::log::Level::note);
   return action ? action() : 2;
 }

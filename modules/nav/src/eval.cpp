@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "pegnav/core/log.hpp"
 #include "pegnav/nav/files.hpp"
 
 namespace pegnav {
@@ -115,7 +116,11 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
     // Compose once up front so that bad configs fail before any episode runs.
     auto p = compose(*cfg, registry);
     if (!p) return std::move(p).error();
-    for (const auto& note : p->notes) fmt::print(stderr, "pegnav: note: {}\n", note);
+    for (const auto& note : p->notes) log::note(note);
+    if (log::enabled(log::Level::debug))
+      log::debug(fmt::format("{}: {}, {}, {}, {}", c.string(), p->graph_extractor_info.name,
+                             p->frontier_policy_info.name, p->global_planner_info.name,
+                             p->motion_controller_info.name));
     configs.push_back(std::move(*cfg));
   }
   const std::size_t n_tasks = tasks->size(), n = n_tasks * configs.size();

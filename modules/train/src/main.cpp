@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "pegnav/core/log.hpp"
 #include "pegnav/plugin/registry.hpp"
 #include "pegnav/train/trainer.hpp"
 
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   std::string config, out, maps;
   std::vector<std::string> curves_of;
   std::int64_t window = 50;
-  bool quiet = false;
+  bool quiet = false, verbose = false;
   auto* cfg = app.add_option("--config,-c", config, "training YAML file");
   app.add_option("--out", out, "run directory (checkpoints, model.pt, curves)")->required();
   app.add_option("--episodes", o.episodes, "training episodes (default: training.episodes)")
@@ -27,7 +28,10 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", o.resume, "continue the run in --out from its checkpoint");
   app.add_option("--seed", o.seed, "training seed");
   app.add_option("--set", o.overrides, "override a config key, e.g. training.batch_size=32");
-  app.add_flag("--quiet,-q", quiet, "no progress output");
+  auto* quiet_flag =
+      app.add_flag("--quiet,-q", quiet, "print nothing on stderr but errors (no progress)");
+  app.add_flag("--verbose,-v", verbose, "also print details (the plugins composed)")
+      ->excludes(quiet_flag);
   auto* curves = app.add_option("--curves-of", curves_of,
                                 "instead of training: mean ± std curves over these run "
                                 "directories (seeds), written to --out")
@@ -40,17 +44,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  log::set_sink(log::stderr_sink());
+  log::set_level(quiet ? log::Level::error : verbose ? log::Level::debug : log::Level::note);
   if (!curves_of.empty()) {
     std::vector<std::filesystem::path> runs(curves_of.begin(), curves_of.end());
     if (auto r = train::write_curves(runs, out, window); !r) {
-      std::fprintf(stderr, "pegnav: train: %s\n", r.error().message.c_str());
+      log::error("train: " + r.error().message);
       return 2;
     }
     std::printf("wrote %s/curves.csv and %s/curves.png\n", out.c_str(), out.c_str());
     return 0;
   }
   if (config.empty()) {
-    std::fprintf(stderr, "pegnav: train: --config is required\n");
+    log::error("train: --config is required");
     return 2;
   }
   o.config = config;
@@ -61,7 +67,7 @@ int main(int argc, char** argv) {
   registry.scan(Registry::default_search_path());
   auto r = train::run_training(o, registry);
   if (!r) {
-    std::fprintf(stderr, "pegnav: train: %s\n", r.error().message.c_str());
+    log::error("train: " + r.error().message);
     return r.error().code == Errc::failed || r.error().code == Errc::unreachable ? 1 : 2;
   }
   std::printf("trained %lld episodes, %lld updates, %lld transitions in %.0f s; best held-back "

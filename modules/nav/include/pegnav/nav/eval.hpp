@@ -23,7 +23,7 @@ struct EvalOptions {
   int episodes = 0;                    ///< --episodes (generated maps)
   std::uint64_t seed = 0;              ///< episode i uses seed + i
   int jobs = 0;                        ///< 0: number of cores
-  bool progress = true;                ///< progress bar on stderr
+  bool progress = false;               ///< progress bar on stderr (a library prints if asked)
   /// Episodes already finished (a resumed run), matched by (policy, episode): not run again,
   /// returned as they are.
   std::vector<EpisodeResult> done;
