@@ -132,8 +132,10 @@ TEST_CASE("pegnav maps stats quotes a map or folder name holding a comma or a qu
   const std::string per_map = bytes(csv);
   CHECK_THAT(per_map, Catch::Contains("\n\"a,b \"\"c\"\".png\",0."));
   const std::string summary = bytes(log);
-  const std::string quoted_dir = "\"" + root.string() + "/maps, \"\"round 2\"\"\",1,";
-  CHECK_THAT(summary, Catch::Contains("\n" + quoted_dir + "free_fraction,"));
+  std::string quoted_dir = "\n\"";  // (built in steps: GCC 12's -Wrestrict false alarm)
+  quoted_dir += root.string();
+  quoted_dir += "/maps, \"\"round 2\"\"\",1,free_fraction,";
+  CHECK_THAT(summary, Catch::Contains(quoted_dir));
   fs::remove_all(root);
   fs::remove(log);
 }

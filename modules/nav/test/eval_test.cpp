@@ -348,8 +348,10 @@ TEST_CASE("csv fields round-trip commas, quotes and line breaks", "[nav][csv]") 
                                            "crlf\r\nend", "", "\"", ","};
   std::string text;
   for (int copy = 0; copy < 2; ++copy) {
-    for (std::size_t i = 0; i < fields.size(); ++i)
-      text += (i ? "," : "") + csv::field(fields[i]);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (i) text += ',';
+      text += csv::field(fields[i]);
+    }
     text += copy ? "\r\n" : "\n";  // both line ends are read
   }
   CHECK(csv::field("plain") == "plain");
