@@ -18,19 +18,25 @@ pegnav_add_plugin(SOURCES plugin_registered.cpp)
 target_include_directories(${PEGNAV_LAST_PLUGIN} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(${PEGNAV_LAST_PLUGIN} ${_backend})
 
-# The shipped model sits next to the plugin folder: lib/pegnav/models/learned.pt.
-set(_model ${CMAKE_CURRENT_SOURCE_DIR}/model/learned.pt)
-set(_model_out ${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt)
-if(EXISTS ${_model})
-  add_custom_command(OUTPUT ${_model_out}
-    COMMAND ${CMAKE_COMMAND} -E copy ${_model} ${_model_out}
-    DEPENDS ${_model} COMMENT "Shipped model -> lib/pegnav/models/learned.pt")
-  add_custom_target(pegnav_learned_model ALL DEPENDS ${_model_out})
-  add_dependencies(${PEGNAV_LAST_PLUGIN} pegnav_learned_model)
-  install(FILES ${_model} DESTINATION lib/pegnav/models)
-else()
+# The shipped models sit next to the plugin folder: lib/pegnav/models/<name>.pt (the plugin's
+# `model` key picks one; learned.pt is the default).
+file(GLOB _models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.pt)
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/learned.pt)
   message(WARNING "policies/learned/model/learned.pt is missing: the learned plugin has no "
                   "default weights (train one with pegnav train)")
+endif()
+set(_model_outs "")
+foreach(_model IN LISTS _models)
+  get_filename_component(_name ${_model} NAME)
+  set(_out ${PROJECT_BINARY_DIR}/lib/pegnav/models/${_name})
+  add_custom_command(OUTPUT ${_out} COMMAND ${CMAKE_COMMAND} -E copy ${_model} ${_out}
+                     DEPENDS ${_model} COMMENT "Shipped model -> lib/pegnav/models/${_name}")
+  list(APPEND _model_outs ${_out})
+endforeach()
+if(_model_outs)
+  add_custom_target(pegnav_learned_model ALL DEPENDS ${_model_outs})
+  add_dependencies(${PEGNAV_LAST_PLUGIN} pegnav_learned_model)
+  install(FILES ${_models} DESTINATION lib/pegnav/models)
 endif()
 
 pegnav_add_tests(learned_tests

@@ -26,16 +26,20 @@ class LearnedPolicy {
       capability::needs_full_roadmap | capability::needs_belief_map;
 
   struct Params {
-    /// Weights file; empty: the model shipped with pegnav (lib/pegnav/models/learned.pt next
-    /// to the plugin folder).
+    /// Weights file; empty: the shipped model `model` (lib/pegnav/models/<model>.pt next to
+    /// the plugin folder).
     std::string weights;
+    std::string model = "learned";
     std::string selection = "greedy";
     std::int64_t threads = 1;
     double decision_interval = 0.0;
     static auto fields() {
       return std::tuple{
           param("weights", &Params::weights,
-                "weights file written by pegnav train (empty: the shipped model)"),
+                "weights file written by pegnav train (empty: the shipped model `model`)"),
+          param("model", &Params::model,
+                "shipped model used when weights is empty: lib/pegnav/models/<model>.pt "
+                "(learned, learned_paper_inputs, ...; pegnav plugins lists the folder)"),
           param("selection", &Params::selection,
                 "greedy: the most probable frontier; stochastic: sample the actor's distribution")
               .one_of({"greedy", "stochastic"}),
@@ -75,7 +79,8 @@ std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt1993
 
 /// The shipped model's path for a plugin at `plugin_file` (lib/pegnav/plugins/x.so ->
 /// lib/pegnav/models/learned.pt).
-std::string shipped_weights_path(const std::string& plugin_file);
+std::string shipped_weights_path(const std::string& plugin_file,
+                                 const std::string& model = "learned");
 
 /// Tunes glibc so that LibTorch's large temporary buffers are reused instead of returned to
 /// the OS and mapped again on every call (the VM pays heavily for fresh pages). Idempotent.

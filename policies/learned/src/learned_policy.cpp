@@ -35,8 +35,8 @@ void tune_allocator_for_torch() {
   });
 }
 
-std::string shipped_weights_path(const std::string& plugin_file) {
-  return (fs::path(plugin_file).parent_path().parent_path() / "models" / "learned.pt").string();
+std::string shipped_weights_path(const std::string& plugin_file, const std::string& model) {
+  return (fs::path(plugin_file).parent_path().parent_path() / "models" / (model + ".pt")).string();
 }
 
 namespace {
@@ -51,14 +51,22 @@ std::string this_library() {
 LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) {
   tune_allocator_for_torch();
   torch::set_num_threads(static_cast<int>(p.threads));
-  impl_->file = p.weights.empty() ? shipped_weights_path(this_library()) : p.weights;
+  if (p.weights.empty() &&
+      (p.model.empty() || p.model.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                                    "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+                              std::string::npos))
+    throw ErrorException(make_error(Errc::invalid_input,
+                                    "learned policy: model '" + p.model +
+                                        "': not a shipped model's name (letters, digits, _ and "
+                                        "-); set weights to a file instead"));
+  impl_->file = p.weights.empty() ? shipped_weights_path(this_library(), p.model) : p.weights;
   impl_->greedy = p.selection == "greedy";
   impl_->interval = p.decision_interval;
   if (!fs::exists(impl_->file))
     throw ErrorException(make_error(
         Errc::invalid_input,
         "learned policy: weights file '" + impl_->file + "' does not exist" +
-            (p.weights.empty() ? " (the shipped model is missing from this installation)" : "")));
+            (p.weights.empty() ? " (no shipped model '" + p.model + "' in this installation)" : "")));
   auto actor = learned::load_actor(impl_->file);
   if (!actor) throw ErrorException(make_error(Errc::invalid_input,
                                               "learned policy: " + actor.error().message));

@@ -91,4 +91,23 @@ TEST_CASE("learned policy: the shipped model lives next to the plugin folder",
           "[learned][policy]") {
   CHECK(shipped_weights_path("/opt/pegnav/lib/pegnav/plugins/pegnav_learned.so") ==
         "/opt/pegnav/lib/pegnav/models/learned.pt");
+  CHECK(shipped_weights_path("/opt/pegnav/lib/pegnav/plugins/pegnav_learned.so",
+                             "learned_paper_inputs") ==
+        "/opt/pegnav/lib/pegnav/models/learned_paper_inputs.pt");
+}
+
+TEST_CASE("learned policy: a shipped model is named, not a path, and a missing one is refused",
+          "[learned][policy]") {
+  auto named = [](const std::string& model) {
+    ParamBlock b = block("");
+    b.values.erase("weights");
+    b.values["model"] = ParamValue{model, "", 0};
+    return make_runtime<LearnedPolicy>(b);
+  };
+  auto path = named("../../etc/x");
+  REQUIRE_FALSE(path);
+  CHECK_THAT(path.error().message, Catch::Contains("model '../../etc/x': not a shipped model"));
+  auto missing = named("no_such_model");
+  REQUIRE_FALSE(missing);
+  CHECK_THAT(missing.error().message, Catch::Contains("no shipped model 'no_such_model'"));
 }
