@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "pegnav/core/random.hpp"
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
@@ -102,22 +103,27 @@ void BM_decision_step(benchmark::State& st, const std::string& policy) {
   st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(m.builder.graph()));
 }
 
-/// Navigator::step with a decision in every call (a bumper event forces one), a 720-ray scan,
-/// mid-episode on a generated complex map: the robot was driven along the ground-truth shortest
-/// path (scanning every control period) until the roadmap had `range(0)` nodes; 10k nodes come
-/// from a denser roadmap (node_density 12, min_spacing 0.28) on the same kind of map. The robot
-/// then stands still, so the roadmap update sees no new free cells (its cost while exploring is
-/// in BM_roadmap_update). Counters: mean microseconds per part of the step.
+/// Navigator::step with a decision in every call (`replan_steps: 1`), a 720-ray scan, at a
+/// roadmap of `range(0)` nodes or more with the default roadmap density: the generated complex
+/// map is scaled up (`range(1)` times its width and height) and the robot explores it along
+/// ground-truth shortest paths to seeded random free cells (never within 2 m of the goal),
+/// scanning every 0.5 m, until the roadmap has grown that big. The robot then stands still, so
+/// the roadmap update sees no new cells (its cost while exploring is in BM_roadmap_update).
+/// Counters: mean microseconds per part of the step, and the sizes reached.
 void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   const auto target = static_cast<std::size_t>(st.range(0));
-  std::vector<std::string> set;
-  if (target > 2000) set = {"roadmap.node_density=12", "roadmap.min_spacing=0.28"};
-  auto p = make_pipeline(policy, "kinematic", set);
+  const int scale = static_cast<int>(st.range(1));
+  auto p = make_pipeline(policy, "kinematic",
+                         {"motion_controller.replan_steps=1", "max_steps=10000000",
+                          "episode_time_limit=0"});
   if (!p) {
     st.SkipWithError(p.error().message.c_str());
     return;
   }
-  const Scenario s = generate_dungeon(Difficulty::complex, 3).value();
+  GeneratorParams gp;
+  gp.width *= scale;
+  gp.height *= scale;
+  const Scenario s = generate_dungeon(Difficulty::complex, 3, gp).value();
   Navigator nav(*p, NavigatorOptions{&s});
   if (!nav.reset(s.start, s.goals, extent_of(s.ground_truth), 3)) {
     st.SkipWithError("reset failed");
@@ -127,7 +133,7 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   std::mt19937_64 rng{1};
   Scan scan;
   std::vector<float> ranges;
-  auto observe = [&](Pose2 pose, bool bump) {
+  auto observe = [&](Pose2 pose) {
     lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
     ranges.resize(scan.ranges.size());
     for (std::size_t i = 0; i < ranges.size(); ++i)
@@ -138,27 +144,32 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
     o.scan.angle_min = -M_PI;
     o.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
     o.scan.range_max = 16.0;
-    o.bumped = bump;
     return nav.step(o);
   };
-  // Drive along the shortest path (and back, for more roadmap) until the roadmap is big enough.
-  auto path = shortest_path(s.ground_truth, s.start.position(), s.goals[0], 0.25);
-  std::vector<Point2> route = path;
-  route.insert(route.end(), path.rbegin(), path.rend());
+  std::vector<Point2> free;
+  const OccupancyGrid& g = s.ground_truth;
+  for (int y = 0; y < g.height(); y += 4)
+    for (int x = 0; x < g.width(); x += 4)
+      if (g.at(CellIndex{x, y}) == Cell::free) free.push_back(g.center(CellIndex{x, y}));
   Pose2 pose = s.start;
-  for (std::size_t i = 0; i < route.size() && boost::num_vertices(nav.roadmap()) < target; ++i) {
-    if (distance(route[i], s.goals[0]) < 2.0) continue;  // never finish the task
-    if (distance(route[i], pose.position()) < 0.5) continue;  // a scan every 0.5 m
-    pose = Pose2{route[i].x, route[i].y, 0.0};
-    if (auto c = observe(pose, false); !c || c->state != NavigationState::driving) {
-      st.SkipWithError("the navigation ended while building the roadmap");
-      return;
+  std::mt19937_64 picks{7};
+  for (int leg = 0; leg < 400 && boost::num_vertices(nav.roadmap()) < target; ++leg) {
+    const Point2 to = free[uniform_index(picks, free.size())];
+    for (const Point2 q : shortest_path(g, pose.position(), to, 0.25)) {
+      if (boost::num_vertices(nav.roadmap()) >= target) break;
+      if (distance(q, s.goals[0]) < 2.0) break;        // never finish the task
+      if (distance(q, pose.position()) < 0.5) continue;  // a scan every 0.5 m
+      pose = Pose2{q.x, q.y, 0.0};
+      if (auto c = observe(pose); !c || c->state != NavigationState::driving) {
+        st.SkipWithError("the navigation ended while building the roadmap");
+        return;
+      }
     }
   }
   StepTiming sum;
   std::size_t nodes = 0;
   for (auto _ : st) {
-    auto c = observe(pose, true);
+    auto c = observe(pose);
     if (!c || c->state != NavigationState::driving) {
       st.SkipWithError("the navigation ended");
       return;
@@ -217,13 +228,13 @@ BENCHMARK_CAPTURE(BM_decision_step, optimistic, std::string("optimistic"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_decision_step, oracle, std::string("oracle"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, random, std::string("random"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"))
-    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
 // 50 complex episodes, one thread, run once (minutes of work: filter it in on purpose).
 BENCHMARK_CAPTURE(BM_eval_throughput, waypoint, std::string("waypoint"))
     ->Arg(50)
