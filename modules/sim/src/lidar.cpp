@@ -287,21 +287,25 @@ void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
         near.push_back(ob);
 
   // The result of beam i, in cells, then the dynamic discs in metres.
+  // Without a disc in reach the beam's direction is not needed again (`dynamic` is 0 already).
   auto finish = [&](std::size_t i, Cast cg) {
-    const detail::Dir d = detail::rotate({unit_x_[i], unit_y_[i]}, c, s);
     double r = cg.hit ? std::min(cg.t * res, range) : range;
-    bool hit = cg.hit, dyn = false;
-    for (const auto& ob : near) {
-      const double t = ray_disc(o, d, ob);
-      if (t >= 0.0 && t < r) {
-        r = t;
-        hit = true;
-        dyn = true;
+    bool hit = cg.hit;
+    if (!near.empty()) {
+      const detail::Dir d = detail::rotate({unit_x_[i], unit_y_[i]}, c, s);
+      bool dyn = false;
+      for (const auto& ob : near) {
+        const double t = ray_disc(o, d, ob);
+        if (t >= 0.0 && t < r) {
+          r = t;
+          hit = true;
+          dyn = true;
+        }
       }
+      out.dynamic[i] = dyn ? 1 : 0;
     }
     out.ranges[i] = static_cast<float>(r);
     out.hit[i] = hit ? 1 : 0;
-    out.dynamic[i] = dyn ? 1 : 0;
   };
   if (!pose_ok) {
     // Without a pose there is nothing to see: a blinded sensor, never a fake free view.
