@@ -32,9 +32,10 @@ start=$(date +%s%N)
 (cd "$tmp/whole" && "$pegnav" "${args[@]}" > log 2>&1) || { echo "FAIL: the uninterrupted run"; cat "$tmp/whole/log"; exit 1; }
 whole_ms=$(( ($(date +%s%N) - start) / 1000000 ))
 
-# Kill it at random moments within what is left of the run (the uninterrupted run's duration
-# times the share of episodes still to run), resuming each time, until 5 kills have landed in
-# the middle of a run (at most 15 tries).
+# Kill it at random moments within the first half of what is left of the run (the uninterrupted
+# run's duration times the share of episodes still to run, halved: a resumed run is mostly
+# episodes, and a kill after the last one proves nothing), resuming each time, until 5 kills
+# have landed in the middle of a run (at most 15 tries).
 cd "$tmp/killed"
 kills=0 rows=0 resume=()
 : > seen_lines
@@ -43,7 +44,7 @@ for attempt in $(seq 15); do
   "$pegnav" "${args[@]}" "${resume[@]}" > log 2>&1 &
   pid=$!
   sleep "$(awk -v r=$RANDOM -v ms="$whole_ms" -v left=$((30 - rows)) \
-             'BEGIN { printf "%.3f", (20 + (r % 100) * ms * left / 3000) / 1000 }')"
+             'BEGIN { printf "%.3f", (20 + (r % 100) * ms * left / 6000) / 1000 }')"
   killed=0
   if kill -KILL "$pid" 2> /dev/null; then killed=1; fi
   wait "$pid" 2> /dev/null

@@ -275,6 +275,7 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
                  "[--resume] [--seed S]");
     // Everything after `train` goes to pegnav-train, --help included.
     cmd->prefix_command();
+    cmd->fallthrough(false);  // the app's fallthrough would hand pegnav-train's options back up
     cmd->set_help_flag();
     cmd->callback([&common, &action, cmd] {
       auto args = cmd->remaining();
