@@ -110,7 +110,12 @@ Result<ParamBlock> controller_for(ParamBlock block, const Registry& reg,
 
 static Result<void> check_pairing(const NavigatorConfig& cfg, const Pipeline& p) {
   const NavigatorParams& n = p.params;
-  const auto& ctl = p.motion_controller_info;  // its fidelity: controller_for
+  const auto& ctl = p.motion_controller_info;
+  // controller_for picked one for the fidelity; a plugin given by its .so path is known only now.
+  const auto mode = n.fidelity == "waypoint" ? capability::waypoint_mode : capability::kinematic_mode;
+  if (!(ctl.capabilities & mode))
+    return misfit(cfg.motion_controller, "plugin '" + ctl.name + "' does not support fidelity '" +
+                                             n.fidelity + "'");
   if (n.crowd_count > 0 && !(ctl.capabilities & capability::dynamic_obstacles))
     return misfit(cfg.motion_controller,
                   "plugin '" + ctl.name + "' does not avoid moving obstacles (no "
