@@ -62,7 +62,7 @@ e="$(err_of 0 -v run --config "$tmp/room.yaml" --goal 10,6 --out "$tmp/run")"
 [[ "$e" == *"pegnav: debug: motion_controller: waypoint"* ]] || fail "run -v: no composed plugins: $e"
 e="$(err_of 0 eval --config "$tmp/room.yaml" --difficulty easy --episodes 2 --out "$tmp/eval2" --verbose)"
 [[ "$e" == *"pegnav: debug: $tmp/room.yaml: path_extended, nearest_to_goal"* ]] || fail "eval --verbose: no composed plugins: $e"
-[[ "$e" == *"episodes, success"* ]] || fail "eval: no progress bar without --quiet: $e"
+[[ "$e" == *"2/2 episodes  success"* ]] || fail "eval: no progress bar without --quiet: $e"
 e="$(err_of 0 plugins)"
 [[ "$e" == *"pegnav: note: host ABI"* ]] || fail "plugins: no summary note: $e"
 

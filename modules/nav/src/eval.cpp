@@ -1,20 +1,18 @@
 #include "pegnav/nav/eval.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <map>
 #include <mutex>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
 #include "pegnav/core/log.hpp"
+#include "pegnav/core/parallel.hpp"
+#include "pegnav/core/progress.hpp"
 #include "pegnav/nav/files.hpp"
 
 namespace pegnav {
@@ -76,36 +74,6 @@ Result<NavigatorConfig> eval_config(const fs::path& file, const EvalOptions& o) 
   return cfg;
 }
 
-namespace {
-
-class Progress {
- public:
-  Progress(std::size_t total, bool enabled)
-      : total_(total), enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
-  void tick(bool success) {
-    if (!enabled_) return;
-    std::lock_guard lock(m_);
-    ++done_;
-    succeeded_ += success ? 1 : 0;
-    const int width = 30;
-    const auto filled = static_cast<int>(width * done_ / std::max<std::size_t>(total_, 1));
-    const bool milestone = done_ == total_ || done_ % std::max<std::size_t>(total_ / 10, 1) == 0;
-    if (!tty_ && !milestone) return;
-    fmt::print(stderr, "{}[{}{}] {}/{} episodes, success {:.2f}{}", tty_ ? "\r" : "",
-               std::string(static_cast<std::size_t>(filled), '#'),
-               std::string(static_cast<std::size_t>(width - filled), ' '), done_, total_,
-               static_cast<double>(succeeded_) / static_cast<double>(done_),
-               (tty_ && done_ < total_) ? "" : "\n");
-  }
-
- private:
-  std::mutex m_;
-  std::size_t total_, done_ = 0, succeeded_ = 0;
-  bool enabled_, tty_;
-};
-
-}  // namespace
-
 Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry& registry) {
   auto tasks = eval_tasks(o);
   if (!tasks) return std::move(tasks).error();
@@ -132,69 +100,61 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
         results[c * n_tasks + r.episode] = r;
         finished[c * n_tasks + r.episode] = 1;
       }
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex, result_mutex;
-  std::optional<Error> first_error;
-  Progress progress(n - static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1)),
-                    o.progress);
+  const auto to_run = n - static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1));
+  ProgressBar progress(static_cast<std::int64_t>(to_run), "episodes", o.progress);
+  std::mutex result_mutex;
+  std::int64_t ran = 0, succeeded = 0;  // guarded by result_mutex
 
-  auto worker = [&] {
-    std::vector<std::optional<Pipeline>> pipelines(configs.size());
-    for (std::size_t item; (item = next.fetch_add(1)) < n;) {
-      if (finished[item]) continue;
-      const std::size_t c = item / n_tasks, t = item % n_tasks;
-      const EvalTask& task = (*tasks)[t];
-      if (!pipelines[c]) {
-        auto p = compose(configs[c], registry);
-        if (!p) {
-          std::lock_guard lock(error_mutex);
-          if (!first_error) first_error = p.error();
-          return;
-        }
-        pipelines[c] = std::move(*p);
-      }
-      Pipeline& p = *pipelines[c];
-      EpisodeRequest req;
-      req.seed = task.seed;
-      req.map_path = task.map_path;
-      // A map that does not load, like a plugin that fails, is a failed episode.
-      auto scenario = p.map_source->load(req);
-      EpisodeResult r;
-      if (!scenario) {
-        r.status = EpisodeStatus::error;
-        r.reason = "map source: " + scenario.error().message;
-      } else {
-        try {
-          r = run_episode(p, *scenario, task.seed);
-        } catch (const std::exception& e) {
-          r = EpisodeResult{};
-          r.status = EpisodeStatus::error;
-          r.reason = std::string("episode: ") + e.what();
-        }
-      }
-      r.map = task.map;
-      r.episode = task.episode;
-      r.seed = task.seed;
-      r.policy = configs[c].name;
-      progress.tick(r.success);
-      if (o.on_result) {
-        std::lock_guard lock(result_mutex);
-        if (auto w = o.on_result(r); !w) {
-          std::lock_guard error_lock(error_mutex);
-          if (!first_error) first_error = w.error();
-          next = n;  // the others stop after their episode
-          return;
-        }
-      }
-      results[item] = std::move(r);
+  ThreadPool pool(static_cast<std::size_t>(std::max(o.jobs, 0)));
+  // One pipeline per worker and config, composed on first use.
+  std::vector<std::vector<std::optional<Pipeline>>> pipelines(pool.size());
+  for (auto& w : pipelines) w.resize(configs.size());
+  auto episode = [&](std::size_t worker, std::size_t item) -> Result<void> {
+    if (finished[item]) return ok();
+    const std::size_t c = item / n_tasks, t = item % n_tasks;
+    const EvalTask& task = (*tasks)[t];
+    auto& pipeline = pipelines[worker][c];
+    if (!pipeline) {
+      auto p = compose(configs[c], registry);
+      if (!p) return std::move(p).error();
+      pipeline = std::move(*p);
     }
+    Pipeline& p = *pipeline;
+    EpisodeRequest req;
+    req.seed = task.seed;
+    req.map_path = task.map_path;
+    // A map that does not load, like a plugin that fails, is a failed episode.
+    auto scenario = p.map_source->load(req);
+    EpisodeResult r;
+    if (!scenario) {
+      r.status = EpisodeStatus::error;
+      r.reason = "map source: " + scenario.error().message;
+    } else {
+      try {
+        r = run_episode(p, *scenario, task.seed);
+      } catch (const std::exception& e) {
+        r = EpisodeResult{};
+        r.status = EpisodeStatus::error;
+        r.reason = std::string("episode: ") + e.what();
+      }
+    }
+    r.map = task.map;
+    r.episode = task.episode;
+    r.seed = task.seed;
+    r.policy = configs[c].name;
+    {
+      std::lock_guard lock(result_mutex);
+      ++ran;
+      succeeded += r.success ? 1 : 0;
+      progress.update(ran, fmt::format("success {:.2f}", static_cast<double>(succeeded) /
+                                                              static_cast<double>(ran)));
+      if (o.on_result)
+        if (auto w = o.on_result(r); !w) return w;  // the others stop after their episode
+    }
+    results[item] = std::move(r);
+    return ok();
   };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const auto jobs = static_cast<std::size_t>(o.jobs > 0 ? o.jobs : static_cast<int>(cores));
-  std::vector<std::thread> threads;
-  for (std::size_t i = 0; i < std::min(jobs, n); ++i) threads.emplace_back(worker);
-  for (auto& th : threads) th.join();
-  if (first_error) return *first_error;
+  if (auto r = pool.for_each(n, episode); !r) return std::move(r).error();
   return results;
 }
 

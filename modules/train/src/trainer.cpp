@@ -1,25 +1,22 @@
 #include "pegnav/train/trainer.hpp"
 
-#include <unistd.h>
-
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "learned/learned_policy.hpp"
 #include "learned/planner_inputs.hpp"
 #include "pegnav/config/config.hpp"
+#include "pegnav/core/parallel.hpp"
+#include "pegnav/core/progress.hpp"
 #include "pegnav/core/random.hpp"
 #include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/nav/compose.hpp"
@@ -214,61 +211,22 @@ struct Worker {
   }
 };
 
-/// Runs `tasks` on the workers in parallel; results in task order.
-Result<std::vector<Rollout>> run_parallel(std::vector<Worker>& workers, const SacAgent& agent,
-                                          const std::vector<Task>& tasks, bool greedy,
-                                          const TrainParams& tp) {
+/// Runs `tasks` on the pool, each worker with its own `Worker`; results in task order.
+Result<std::vector<Rollout>> run_parallel(ThreadPool& pool, std::vector<Worker>& workers,
+                                          const SacAgent& agent, const std::vector<Task>& tasks,
+                                          bool greedy, const TrainParams& tp) {
   std::vector<std::optional<Rollout>> out(tasks.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex m;
-  std::optional<Error> error;
-  auto body = [&](Worker& w) {
-    for (std::size_t i; (i = next.fetch_add(1)) < tasks.size();) {
-      auto r = w.run(agent, tasks[i], greedy, tp);
-      if (!r) {
-        std::lock_guard lock(m);
-        if (!error) error = r.error();
-        return;
-      }
-      out[i] = std::move(*r);
-    }
-  };
-  std::vector<std::thread> threads;
-  const std::size_t n = std::min(workers.size(), tasks.size());
-  for (std::size_t k = 1; k < n; ++k) threads.emplace_back(body, std::ref(workers[k]));
-  if (n > 0) body(workers[0]);
-  for (auto& t : threads) t.join();
-  if (error) return *error;
+  auto r = pool.for_each(tasks.size(), [&](std::size_t worker, std::size_t i) -> Result<void> {
+    auto rollout = workers[worker].run(agent, tasks[i], greedy, tp);
+    if (!rollout) return std::move(rollout).error();
+    out[i] = std::move(*rollout);
+    return ok();
+  });
+  if (!r) return std::move(r).error();
   std::vector<Rollout> res;
   for (auto& o : out) res.push_back(std::move(*o));
   return res;
 }
-
-class Bar {
- public:
-  Bar(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
-  void show(std::int64_t done, std::int64_t total, double reward, double success, double alpha,
-            std::int64_t updates, double eps_per_s, bool force) {
-    if (!enabled_) return;
-    if (!tty_ && !force) return;
-    const int width = 24;
-    const auto filled = static_cast<int>(width * done / std::max<std::int64_t>(total, 1));
-    std::fprintf(stderr,
-                 "%s[%s%s] %lld/%lld episodes  reward %.2f  success %.2f  alpha %.3f  "
-                 "updates %lld  %.1f ep/s%s",
-                 tty_ ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
-                 static_cast<long long>(done), static_cast<long long>(total), reward, success,
-                 alpha, static_cast<long long>(updates), eps_per_s, tty_ ? "   " : "\n");
-    std::fflush(stderr);
-  }
-  void end() {
-    if (enabled_ && tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_, tty_;
-};
 
 /// The fields of one CSV line (RFC 4180 quoting, nav/csv.hpp); none when it is malformed.
 /// curves.csv is read line by line, so a map path holding a line break is not supported.
@@ -516,12 +474,13 @@ class Training {
       : o_(o),
         tp_(tp),
         workers_(std::move(workers)),
+        pool_(workers_.size()),
         tasks_(std::move(tasks)),
         agent_(tp.network(), tp.sac(), o.seed),
         ckpt_(o.out / run_files::checkpoint),
         replay_file_(o.out / run_files::replay),
         replay_(static_cast<std::size_t>(tp.replay_capacity)),
-        bar_(o.progress) {}
+        bar_(tp.episodes, "episodes", o.progress) {}
 
   /// Resumes from the checkpoint (dropping what was logged after it) or starts the logs;
   /// writes the resolved config, reads the best validation SPL so far, reloads the replay.
@@ -577,9 +536,12 @@ class Training {
     if (auto r = collect(batch); !r) return r;
     learn();
     const bool ck = prog_.episodes % tp_.checkpoint_every < k || prog_.episodes >= tp_.episodes;
-    bar_.show(prog_.episodes, tp_.episodes, recent_reward_, recent_success_, agent_.alpha(),
-              prog_.updates,
-              static_cast<double>(prog_.episodes) / std::max(seconds_since(t0_), 1e-9), ck);
+    bar_.update(prog_.episodes,
+                fmt::format("reward {:.2f}  success {:.2f}  alpha {:.3f}  updates {}  {:.1f} ep/s",
+                            recent_reward_, recent_success_, agent_.alpha(), prog_.updates,
+                            static_cast<double>(prog_.episodes) /
+                                std::max(seconds_since(t0_), 1e-9)),
+                ck);
     if (tp_.eval_every > 0 && prog_.episodes % tp_.eval_every < k)
       if (auto r = evaluate(); !r) return r;
     if (ck) return checkpoint();
@@ -587,7 +549,7 @@ class Training {
   }
 
   Result<TrainSummary> finish() {
-    bar_.end();
+    bar_.finish();
     if (auto r = checkpoint(); !r) return std::move(r).error();
     TrainSummary s;
     s.progress = prog_;
@@ -621,7 +583,7 @@ class Training {
   /// Runs the batch, stores its transitions and logs one curves.csv row per episode.
   Result<void> collect(const std::vector<Task>& batch) {
     const auto r0 = Clock::now();
-    auto rollouts = run_parallel(workers_, agent_, batch, false, tp_);
+    auto rollouts = run_parallel(pool_, workers_, agent_, batch, false, tp_);
     if (!rollouts) return std::move(rollouts).error();
     rollout_s_ += seconds_since(r0);
     for (const auto& r : *rollouts) env_steps_ += static_cast<double>(r.result.steps);
@@ -663,7 +625,7 @@ class Training {
 
   /// Greedy episodes on the validation tasks: one eval.csv row; best.pt on a new best SPL.
   Result<void> evaluate() {
-    auto res = run_parallel(workers_, agent_, tasks_.validation, true, tp_);
+    auto res = run_parallel(pool_, workers_, agent_, tasks_.validation, true, tp_);
     if (!res) return std::move(res).error();
     double sr = 0, spl_sum = 0, rew = 0, steps = 0;
     for (const auto& r : *res) {
@@ -680,10 +642,8 @@ class Training {
       best_spl_ = spl_sum / n;
       if (auto r = agent_.export_actor((o_.out / run_files::best).string()); !r) return r;
     }
-    if (o_.progress)
-      std::fprintf(stderr, "%sheld-back evaluation after %lld episodes: SR %.3f  SPL %.3f\n",
-                   isatty(fileno(stderr)) ? "\n" : "", static_cast<long long>(prog_.episodes),
-                   sr / n, spl_sum / n);
+    bar_.message(fmt::format("held-back evaluation after {} episodes: SR {:.3f}  SPL {:.3f}",
+                             prog_.episodes, sr / n, spl_sum / n));
     return ok();
   }
 
@@ -710,13 +670,14 @@ class Training {
   const TrainOptions& o_;
   const TrainParams tp_;
   std::vector<Worker> workers_;
+  ThreadPool pool_;  ///< one thread per worker
   const Tasks tasks_;
   SacAgent agent_;
   Progress prog_;
   const fs::path ckpt_, replay_file_;
   ReplayBuffer replay_;
   std::mt19937_64 rng_;  ///< draws the update batches
-  Bar bar_;
+  ProgressBar bar_;
   std::ofstream curves_, evals_;
   Clock::time_point t0_;
   double wall0_ = 0.0;
