@@ -30,8 +30,11 @@ if(PEGNAV_BUILD_TESTS)
            COMMAND c_api_test episodes ${_cfg}/kinematic.yaml ${_cfg}/waypoint.yaml)
   add_test(NAME c_api:bad_input_is_refused_with_a_message
            COMMAND c_api_test bad_input ${_cfg}/waypoint.yaml)
+  add_test(NAME c_api:messages_reach_the_log_callback
+           COMMAND c_api_test log ${_cfg}/kinematic.yaml)
   set_tests_properties(c_api:episodes_reach_the_goal_as_the_cpp_navigator
                        c_api:bad_input_is_refused_with_a_message
+                       c_api:messages_reach_the_log_callback
                        PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
   # The header alone is C99-clean under the strictest flags (no other source hides a problem).
   add_library(pegnav_c_header_check OBJECT test/header_check.c)

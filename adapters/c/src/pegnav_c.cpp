@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <new>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "pegnav/core/log.hpp"
 #include "pegnav/core/version.hpp"
 #include "pegnav/nav/navigator.hpp"
 
@@ -331,5 +333,28 @@ const char* pegnav_status_string(pegnav_status status) {
 }
 
 const char* pegnav_version(void) { return pegnav::library_version; }
+
+pegnav_status pegnav_set_log_callback(pegnav_log_callback callback, void* user,
+                                      pegnav_log_level max_level) {
+  if (max_level < PEGNAV_LOG_ERROR || max_level > PEGNAV_LOG_DEBUG)
+    return invalid("pegnav_set_log_callback",
+                   "max_level: " + std::to_string(static_cast<int>(max_level)) +
+                       " is not a pegnav_log_level (0 error .. 3 debug)");
+  return guarded("pegnav_set_log_callback", [&] {
+    namespace log = pegnav::log;
+    if (callback == nullptr) {
+      log::set_sink({});
+    } else {
+      log::set_sink([callback, user](log::Level level, std::string_view message) {
+        static std::mutex one_at_a_time;
+        const std::string text(message);
+        std::lock_guard lock(one_at_a_time);
+        callback(static_cast<pegnav_log_level>(static_cast<int>(level)), text.c_str(), user);
+      });
+    }
+    log::set_level(static_cast<log::Level>(static_cast<int>(max_level)));
+    return PEGNAV_OK;
+  });
+}
 
 }  // extern "C"

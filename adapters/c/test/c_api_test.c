@@ -440,14 +440,72 @@ static int bad_input(const char* config) {
   return failures;
 }
 
+/* What the log callback saw. */
+typedef struct {
+  int notes, debugs, others;
+  char note[512], debug[2048];
+} log_seen;
+
+static void on_log(pegnav_log_level level, const char* message, void* user) {
+  log_seen* seen = user;
+  if (level == PEGNAV_LOG_NOTE) {
+    ++seen->notes;
+    snprintf(seen->note, sizeof seen->note, "%s", message);
+  } else if (level == PEGNAV_LOG_DEBUG) {
+    size_t used = strlen(seen->debug);
+    ++seen->debugs;
+    snprintf(seen->debug + used, sizeof seen->debug - used, "%s\n", message);
+  } else {
+    ++seen->others;
+  }
+}
+
+/* Composing the kinematic config in waypoint fidelity makes a note (the controller is swapped
+ * for the fidelity's); at DEBUG the plugins composed are named too. */
+static int log_messages(const char* kinematic_config) {
+  const char* waypoint[] = {"fidelity=waypoint"};
+  pegnav_navigator* nav = NULL;
+  log_seen seen;
+  memset(&seen, 0, sizeof seen);
+  EXPECT_FAIL(pegnav_set_log_callback(on_log, &seen, (pegnav_log_level)7), PEGNAV_INVALID_ARGUMENT,
+              "pegnav_set_log_callback: max_level: 7");
+  CHECK(pegnav_navigator_create(kinematic_config, waypoint, 1, &nav) == PEGNAV_OK);
+  pegnav_navigator_destroy(nav);
+  CHECK(seen.notes == 0); /* no callback yet: dropped */
+
+  CHECK(pegnav_set_log_callback(on_log, &seen, PEGNAV_LOG_NOTE) == PEGNAV_OK);
+  CHECK(pegnav_navigator_create(kinematic_config, waypoint, 1, &nav) == PEGNAV_OK);
+  pegnav_navigator_destroy(nav);
+  CHECK(seen.notes == 1);
+  CHECK(strstr(seen.note, "motion_controller") != NULL && strstr(seen.note, "waypoint") != NULL);
+  CHECK(seen.debugs == 0 && seen.others == 0);
+
+  CHECK(pegnav_set_log_callback(on_log, &seen, PEGNAV_LOG_DEBUG) == PEGNAV_OK);
+  CHECK(pegnav_navigator_create(kinematic_config, waypoint, 1, &nav) == PEGNAV_OK);
+  pegnav_navigator_destroy(nav);
+  CHECK(seen.notes == 2);
+  CHECK(seen.debugs >= 3);
+  CHECK(strstr(seen.debug, "frontier_policy: utility") != NULL);
+
+  CHECK(pegnav_set_log_callback(NULL, NULL, PEGNAV_LOG_DEBUG) == PEGNAV_OK);
+  CHECK(pegnav_navigator_create(kinematic_config, waypoint, 1, &nav) == PEGNAV_OK);
+  pegnav_navigator_destroy(nav);
+  CHECK(seen.notes == 2);
+  if (failures) fprintf(stderr, "note: %s\ndebug: %s", seen.note, seen.debug);
+  return failures;
+}
+
 int main(int argc, char** argv) {
   if (argc >= 4 && strcmp(argv[1], "episodes") == 0)
     episodes(argv[2], argv[3], argc >= 5 ? atoi(argv[4]) : -1);
   else if (argc >= 3 && strcmp(argv[1], "bad_input") == 0)
     bad_input(argv[2]);
+  else if (argc >= 3 && strcmp(argv[1], "log") == 0)
+    log_messages(argv[2]);
   else {
     fprintf(stderr, "usage: c_api_test episodes <kinematic.yaml> <waypoint.yaml> [level]\n"
-                    "       c_api_test bad_input <waypoint.yaml>\n");
+                    "       c_api_test bad_input <waypoint.yaml>\n"
+                    "       c_api_test log <kinematic.yaml>\n");
     return 2;
   }
   printf("%d checks, %d failed\n", checks, failures);

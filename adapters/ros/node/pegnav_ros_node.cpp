@@ -334,6 +334,15 @@ int main(int argc, char** argv) {
     ROS_FATAL("pegnav: ~%s", e.c_str());
     return 2;
   }
+  pegnav::ros_bridge::set_log_handler([](pegnav::ros_bridge::LogLevel level, const std::string& m) {
+    using L = pegnav::ros_bridge::LogLevel;
+    switch (level) {
+      case L::error: ROS_ERROR("pegnav: %s", m.c_str()); break;
+      case L::warning: ROS_WARN("pegnav: %s", m.c_str()); break;
+      case L::note: ROS_INFO("pegnav: %s", m.c_str()); break;
+      case L::debug: ROS_DEBUG("pegnav: %s", m.c_str()); break;
+    }
+  });
   std::string error;
   auto bridge = Bridge::create(config, *overrides, bp, error);
   if (!bridge) {

@@ -444,3 +444,26 @@ TEST_CASE("bridge: a /map coarser than the belief is resampled, and the robot he
     CHECK(holes == 0);
   }
 }
+
+TEST_CASE("bridge: pegnav's messages reach the log handler, by level") {
+  std::vector<std::pair<LogLevel, std::string>> seen;
+  set_log_handler([&](LogLevel l, const std::string& m) { seen.emplace_back(l, m); },
+                  LogLevel::note);
+  // The kinematic config in waypoint fidelity: compose swaps the controller and says so.
+  auto nav = Navigator::create(PEGNAV_ROS_TEST_CONFIG, {"fidelity=waypoint"},
+                               testing::built_plugins());
+  REQUIRE(nav);
+  REQUIRE(seen.size() == 1);
+  CHECK(seen[0].first == LogLevel::note);
+  CHECK_THAT(seen[0].second, Catch::Contains("motion_controller") && Catch::Contains("waypoint"));
+  seen.clear();
+  set_log_handler([&](LogLevel l, const std::string& m) { seen.emplace_back(l, m); });
+  REQUIRE(Navigator::create(PEGNAV_ROS_TEST_CONFIG, {}, testing::built_plugins()));
+  REQUIRE(seen.size() >= 3);  // no note, the plugins at debug
+  CHECK(seen.front().first == LogLevel::debug);
+  set_log_handler({});
+  seen.clear();
+  REQUIRE(Navigator::create(PEGNAV_ROS_TEST_CONFIG, {"fidelity=waypoint"},
+                            testing::built_plugins()));
+  CHECK(seen.empty());
+}

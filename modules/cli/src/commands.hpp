@@ -30,9 +30,6 @@ Registry load_registry(const Common& common);
 /// Logs `error` (pegnav/core/log.hpp, stderr) and returns its exit code.
 int fail(const Error& error);
 
-/// Logs the notes compose made about a pipeline and, with --verbose, the plugins it holds.
-void log_pipeline(const Pipeline& pipeline);
-
 void add_plugins_command(CLI::App& app, Common& common, Action& action);
 void add_config_command(CLI::App& app, Common& common, Action& action);
 void add_episode_commands(CLI::App& app, Common& common, Action& action);

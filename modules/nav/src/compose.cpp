@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/core.h>
+
+#include "pegnav/core/log.hpp"
+
 namespace pegnav {
 
 namespace {
@@ -170,6 +174,16 @@ Result<Pipeline> compose(const NavigatorConfig& cfg, const Registry& reg,
     return std::move(r).error();
   if (auto r = check_pairing(cfg, p); !r) return std::move(r).error();
   return p;
+}
+
+void log_pipeline(const Pipeline& p) {
+  for (const auto& n : p.notes) log::note(n);
+  if (!log::enabled(log::Level::debug)) return;
+  for (const PluginInfo* i : {&p.map_source_info, &p.graph_extractor_info, &p.frontier_policy_info,
+                              &p.global_planner_info, &p.motion_controller_info})
+    if (!i->name.empty())
+      log::debug(fmt::format("{}: {} {} ({})", to_string(i->kind), i->name, i->version,
+                             i->file.string()));
 }
 
 }  // namespace pegnav

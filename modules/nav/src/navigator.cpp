@@ -479,6 +479,7 @@ Result<Navigator> Navigator::create(const std::filesystem::path& config,
   co.create_map_source = false;
   auto p = compose(*cfg, registry, co);
   if (!p) return std::move(p).error();
+  log_pipeline(*p);
   return Navigator(std::move(*p), options);
 }
 

@@ -136,6 +136,22 @@ PEGNAV_C_API const char* pegnav_status_string(pegnav_status status);
 /* The library version, "1.0.0". */
 PEGNAV_C_API const char* pegnav_version(void);
 
+/* pegnav's messages (what the CLI prints as "pegnav: note: ..."): the notes of composing a
+ * config (e.g. which controller a fidelity got) and, at DEBUG, the plugins composed. */
+typedef enum {
+  PEGNAV_LOG_ERROR = 0,
+  PEGNAV_LOG_WARNING = 1,
+  PEGNAV_LOG_NOTE = 2,
+  PEGNAV_LOG_DEBUG = 3
+} pegnav_log_level;
+typedef void (*pegnav_log_callback)(pegnav_log_level level, const char* message, void* user);
+/* Hands every message at max_level or below to callback(level, message, user); the message is
+ * valid during the call only. The callback is process-wide, called on the thread that runs the
+ * pegnav code, one message at a time; it must not call pegnav. NULL (the default) drops every
+ * message. A max_level outside ERROR..DEBUG is refused (PEGNAV_INVALID_ARGUMENT). */
+PEGNAV_C_API pegnav_status pegnav_set_log_callback(pegnav_log_callback callback, void* user,
+                                                   pegnav_log_level max_level);
+
 #ifdef __cplusplus
 }
 #endif

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <utility>
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include "pegnav/core/log.hpp"
 #include "pegnav/ros_bridge/bridge_navigator.hpp"
 
 namespace pegnav::ros_bridge {
@@ -251,6 +253,20 @@ Output Bridge::Impl::update(double now) {
   out.cmd = last_cmd;
   out.status = status;
   return out;
+}
+
+void set_log_handler(std::function<void(LogLevel, const std::string&)> handler,
+                     LogLevel max_level) {
+  if (!handler) {
+    log::set_sink({});
+    return;
+  }
+  log::set_sink([handler = std::move(handler)](log::Level level, std::string_view message) {
+    static std::mutex one_at_a_time;
+    std::lock_guard lock(one_at_a_time);
+    handler(static_cast<LogLevel>(static_cast<int>(level)), std::string(message));
+  });
+  log::set_level(static_cast<log::Level>(static_cast<int>(max_level)));
 }
 
 std::unique_ptr<Bridge> Bridge::create(const std::string& config,

@@ -122,4 +122,9 @@ struct ComposeOptions {
 Result<Pipeline> compose(const NavigatorConfig& config, const Registry& registry,
                          const ComposeOptions& options = {});
 
+/// Repeats `pipeline`'s notes in the log (pegnav/core/log.hpp) and, at the debug level, names
+/// each plugin composed with its version and file. `Navigator::create` calls it, as do the
+/// CLI's commands.
+void log_pipeline(const Pipeline& pipeline);
+
 }  // namespace pegnav

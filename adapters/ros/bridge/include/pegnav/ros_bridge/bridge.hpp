@@ -15,6 +15,7 @@
 /// it); message `stamp`s are the publisher's and only have to increase.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -90,6 +91,14 @@ struct BridgeParams {
 /// an empty string when all is well, else a message naming the field
 /// (`scan_timeout: must be finite and > 0`).
 std::string validate(const BridgeParams& params);
+
+/// pegnav's log levels (pegnav/core/log.hpp), without its header.
+enum class LogLevel : int { error = 0, warning = 1, note = 2, debug = 3 };
+/// Routes pegnav's messages (the notes of composing the config; at `debug` the plugins
+/// composed) to `handler`, one at a time; the node forwards them to rosconsole. An empty
+/// handler drops them (the default).
+void set_log_handler(std::function<void(LogLevel, const std::string&)> handler,
+                     LogLevel max_level = LogLevel::debug);
 
 /// What /pegnav/status reports. `stale` covers missing, old and refused sensor data.
 enum class State { idle, driving, stale, reached, failed };
