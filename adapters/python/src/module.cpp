@@ -6,13 +6,18 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <string>
 
 #include "env.hpp"
+#include "pegnav/core/log.hpp"
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/navigator.hpp"
 #include "pegnav/sim/lidar.hpp"
@@ -25,6 +30,34 @@ using namespace pybind11::literals;
 
 namespace pegnav::python {
 namespace {
+
+void set_log_handler(py::object handler, const std::string& level) {
+  const std::array<std::string, 4> names = {"error", "warning", "note", "debug"};
+  const auto it = std::find(names.begin(), names.end(), level);
+  if (it == names.end())
+    throw py::value_error("level: '" + level + "' is not one of error, warning, note, debug");
+  if (handler.is_none()) {
+    log::set_sink({});
+    return;
+  }
+  if (!PyCallable_Check(handler.ptr())) throw py::type_error("handler: must be callable or None");
+  // The sink owns a reference; it is dropped with the GIL held (set_sink from Python or atexit).
+  auto shared = std::shared_ptr<py::object>(new py::object(std::move(handler)), [](py::object* o) {
+    py::gil_scoped_acquire gil;
+    delete o;
+  });
+  log::set_sink([shared](log::Level l, std::string_view message) {
+    static std::mutex one_at_a_time;
+    std::lock_guard lock(one_at_a_time);
+    py::gil_scoped_acquire gil;
+    try {
+      (*shared)(std::string(log::to_string(l)), std::string(message));
+    } catch (py::error_already_set& e) {
+      e.discard_as_unraisable("pegnav log handler");
+    }
+  });
+  log::set_level(static_cast<log::Level>(it - names.begin()));
+}
 
 py::object error_type;  // pegnav.Error
 
@@ -343,6 +376,15 @@ PYBIND11_MODULE(_pegnav, m) {
     return out;
   }, "kind"_a = py::none(), "The plugins found (next to libpegnav_plugin, then PEGNAV_PLUGIN_PATH).");
   m.def("plugin_search_path", [] { return Registry::default_search_path(); });
+  m.def("set_log_handler", &set_log_handler, "handler"_a, "level"_a = "note",
+        "Hands pegnav's messages -- the notes of composing a config (which controller a\n"
+        "fidelity got), at 'debug' the plugins composed -- to handler(level, message), both\n"
+        "str, on the thread that runs the pegnav code, one message at a time. level: 'error',\n"
+        "'warning', 'note' or 'debug' (the most verbose kept). None drops them (the default).\n"
+        "An exception in the handler is reported as unraisable and the message dropped.");
+  // Python objects must not be touched after the interpreter is gone.
+  py::module_::import("atexit").attr("register")(
+      py::cpp_function([] { pegnav::log::set_sink({}); }));
 
   // ---- Navigator ------------------------------------------------------------------------
   py::class_<StepResult>(m, "StepResult", "What Navigator.step returns.")
