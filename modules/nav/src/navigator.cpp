@@ -57,6 +57,7 @@ struct Navigator::Impl final : RoadmapEditor {
 
   Result<void> check(const Observation& obs) const;
   void sense(const Observation& obs);
+  void announce_changes(const Observation& obs);
   PlanningContext planning_context();
   /// Chooses a waypoint and hands its path to the controller; false when none could be had.
   /// Throws on a plugin error.
@@ -247,6 +248,26 @@ void Navigator::Impl::sense(const Observation& obs) {
   timing.roadmap = us_since(t1);
 }
 
+/// Where `sense` can change the belief (the scan's range around the robot, the prior patch's
+/// extent), so that the roadmap update re-tests only the frontier nodes near there.
+void Navigator::Impl::announce_changes(const Observation& obs) {
+  const double cell = 2.0 * belief.resolution();
+  const double reach = (obs.scan.ranges.empty() ? 0.0 : obs.scan.range_max) + cell;
+  const Point2 r = obs.pose.position();
+  builder.expect_changes_within(r - Point2{reach, reach}, r + Point2{reach, reach});
+  if (const GridPatch* g = obs.prior) {
+    const double c = std::cos(g->origin.theta), s = std::sin(g->origin.theta);
+    const double w = g->width * g->resolution, h = g->height * g->resolution;
+    Point2 lo{g->origin.x, g->origin.y}, hi = lo;
+    for (const Point2 q : {Point2{w, 0.0}, Point2{0.0, h}, Point2{w, h}}) {
+      const Point2 p{g->origin.x + c * q.x - s * q.y, g->origin.y + s * q.x + c * q.y};
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    builder.expect_changes_within(lo - Point2{cell, cell}, hi + Point2{cell, cell});
+  }
+}
+
 PlanningContext Navigator::Impl::planning_context() {
   PlanningContext c;
   c.roadmap = &builder.graph();
@@ -369,6 +390,7 @@ Result<Command> Navigator::Impl::step(const Observation& obs) {
   const std::uint64_t step_index = stats.steps++;
 
   try {
+    announce_changes(obs);
     sense(obs);
     if (distance(pose.position(), goals[leg]) <= params.goal_tolerance) {
       if (++leg == goals.size()) {

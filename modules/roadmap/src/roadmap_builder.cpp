@@ -82,6 +82,7 @@ void RoadmapBuilder::reset(std::uint64_t seed) {
   path_.clear();
   frontiers_.clear();
   retest_.clear();
+  change_boxes_.clear();
   robot_vertex_ = no_vertex;
   sample_carry_ = 0.0;
   stats_ = {};
@@ -277,10 +278,29 @@ void RoadmapBuilder::refresh_frontiers(const OccupancyGrid& belief) {
     }
   }
   retest_.clear();
+  // With a promise (expect_changes_within), a node far from every box keeps its status: its
+  // clearance disc (robot_radius) and its witness with the witness's 4-neighbours
+  // (observation_radius + 1 cell) hold no changed cell, and both tests passed at the end of the
+  // last update (every node in the list passes them then). Re-testing only the others, in list
+  // order, gives the same list, witnesses and edges as re-testing all.
+  const double margin =
+      std::max(p_.robot_radius, p_.observation_radius) + 2.0 * belief.resolution();
+  auto may_have_changed = [&](Point2 q) {
+    if (change_boxes_.empty()) return true;
+    return std::any_of(change_boxes_.begin(), change_boxes_.end(), [&](const auto& b) {
+      return q.x >= b.first.x - margin && q.x <= b.second.x + margin &&
+             q.y >= b.first.y - margin && q.y <= b.second.y + margin;
+    });
+  };
   std::size_t keep = 0;
   for (std::size_t i = 0; i < frontiers_.size(); ++i) {
     const auto v = frontiers_[i];
     if (graph_[v].category != NodeCategory::frontier) continue;  // became a path node
+    if (!may_have_changed(graph_[v].position)) {
+      ++stats_.frontiers_skipped;
+      frontiers_[keep++] = v;
+      continue;
+    }
     ++stats_.witnesses_checked;
     auto& s = node_state_[v];
     // A wall seen within the clearance since the node was sampled: the robot cannot stand
@@ -356,6 +376,7 @@ void RoadmapBuilder::promote_known_nodes(const OccupancyGrid& belief,
 void RoadmapBuilder::update(const OccupancyGrid& belief, std::span<const CellIndex> newly_free,
                             Pose2 robot) {
   stats_ = {};
+  // An update that does not run keeps the promised boxes: the next one re-tests their nodes.
   if (belief.width() <= 0 || belief.height() <= 0 || !(belief.resolution() > 0.0)) return;
   if (!std::isfinite(robot.x) || !std::isfinite(robot.y)) return;
   const RoadmapVertex first_new = boost::num_vertices(graph_);
@@ -364,6 +385,16 @@ void RoadmapBuilder::update(const OccupancyGrid& belief, std::span<const CellInd
   sample_nodes(belief, newly_free);  // new nodes get the full frontier test here
   promote_known_nodes(belief, newly_free, first_new);
   refresh_frontiers(belief);
+  change_boxes_.clear();
+}
+
+void RoadmapBuilder::expect_changes_within(Point2 lo, Point2 hi) {
+  // A box that is not finite promises nothing, which must not turn into "no change": a huge box.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) && std::isfinite(hi.y)))
+    lo = {-inf, -inf}, hi = {inf, inf};
+  change_boxes_.emplace_back(Point2{std::min(lo.x, hi.x), std::min(lo.y, hi.y)},
+                             Point2{std::max(lo.x, hi.x), std::max(lo.y, hi.y)});
 }
 
 void RoadmapBuilder::apply_loop_closure_offset(Point2 offset, RoadmapVertex from) {

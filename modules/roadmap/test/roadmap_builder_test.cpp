@@ -400,3 +400,119 @@ TEST_CASE("roadmap parameters are validated", "[roadmap][builder]") {
   block.values["bogus"] = ParamValue{"1", "c.yaml", 4};
   CHECK_FALSE(parse_params<RoadmapParams>(block));
 }
+
+TEST_CASE("frontier re-tests limited to the promised changes equal re-testing every frontier",
+          "[roadmap][builder]") {
+  // Two builders of one seed see the same beliefs; one is told where each update's changes
+  // lie (the scan's range around the robot, a block changed far away as a prior would, a
+  // loop-closure offset now and then) and must end every update exactly like the other.
+  std::size_t skipped = 0, updates = 0;
+  for (std::uint64_t seed : {1u, 4u, 9u, 12u}) {
+    INFO("seed " << seed);
+    OccupancyGrid truth = random_rooms(seed, 160, 110, 20);
+    const Point2 start{12.0, 10.0};
+    clear_disc(truth, start, 1.0);
+    OccupancyGrid belief(truth.width(), truth.height(), truth.resolution(), truth.origin());
+    RoadmapBuilder full(RoadmapParams{}, seed), promised(RoadmapParams{}, seed);
+    const double range = 8.0, res = belief.resolution();
+    std::mt19937_64 rng(seed);
+    std::vector<CellIndex> fresh;
+    auto same = [&] {
+      const Roadmap &a = full.graph(), &b = promised.graph();
+      REQUIRE(boost::num_vertices(a) == boost::num_vertices(b));
+      REQUIRE(boost::num_edges(a) == boost::num_edges(b));
+      REQUIRE(std::equal(full.frontier_nodes().begin(), full.frontier_nodes().end(),
+                         promised.frontier_nodes().begin(), promised.frontier_nodes().end()));
+      REQUIRE(std::equal(full.path_nodes().begin(), full.path_nodes().end(),
+                         promised.path_nodes().begin(), promised.path_nodes().end()));
+      for (RoadmapVertex v = 0; v < boost::num_vertices(a); ++v) {
+        REQUIRE(a[v].category == b[v].category);
+        REQUIRE(a[v].position == b[v].position);
+        REQUIRE(a[v].observed_from == b[v].observed_from);
+        REQUIRE(full.frontier_witness(v) == promised.frontier_witness(v));
+        REQUIRE(boost::out_degree(v, a) == boost::out_degree(v, b));
+      }
+      for (auto [e, end] = boost::edges(a); e != end; ++e)
+        REQUIRE(boost::edge(boost::source(*e, a), boost::target(*e, a), b).second);
+    };
+    Point2 robot = start;
+    auto scan_and_update = [&](int i) {
+      fresh.clear();
+      reveal(truth, belief, robot, range, fresh);
+      const double reach = range + 2.0 * res;
+      promised.expect_changes_within(robot - Point2{reach, reach}, robot + Point2{reach, reach});
+      if (i % 7 == 3) {
+        // A block of the truth copied in far from the robot, as a prior patch would.
+        const CellIndex c{static_cast<int>(uniform_index(rng, truth.width())),
+                          static_cast<int>(uniform_index(rng, truth.height()))};
+        for (int y = c.y; y < c.y + 15; ++y)
+          for (int x = c.x; x < c.x + 15; ++x)
+            if (belief.contains({x, y}) && belief.at(CellIndex{x, y}) == Cell::unknown) {
+              belief.set({x, y}, truth.at(CellIndex{x, y}));
+              if (truth.at(CellIndex{x, y}) == Cell::free) fresh.push_back({x, y});
+            }
+        promised.expect_changes_within(belief.center(c), belief.center({c.x + 14, c.y + 14}));
+      }
+      if (i % 11 == 5) {
+        const auto n = boost::num_vertices(full.graph());
+        full.apply_loop_closure_offset({0.1, -0.05}, n / 2);
+        promised.apply_loop_closure_offset({0.1, -0.05}, n / 2);
+      }
+      const Pose2 pose{robot.x, robot.y, 0.0};
+      full.update(belief, fresh, pose);
+      promised.update(belief, fresh, pose);
+      skipped += promised.last_update().frontiers_skipped;
+      ++updates;
+      same();
+    };
+    int i = 0;
+    scan_and_update(i++);
+    while (i < 70) {
+      // Towards the frontier with the shortest roadmap path, in 0.4 m steps.
+      const Roadmap& g = full.graph();
+      std::optional<std::vector<RoadmapVertex>> best;
+      double best_len = 1e18;
+      for (auto f : full.frontier_nodes())
+        if (auto p = astar(g, full.robot_vertex(), f); p && path_length(g, *p) < best_len) {
+          best_len = path_length(g, *p);
+          best = std::move(p);
+        }
+      if (!best) break;
+      std::vector<Point2> route{robot};
+      for (const Point2 q : subgoals(g, *best, 1e9)) route.push_back(q);
+      const auto steps = densify(route, 0.4);
+      for (std::size_t k = 1; k < steps.size() && i < 70; ++k) {
+        robot = steps[k];
+        scan_and_update(i++);
+      }
+    }
+    CHECK(i >= 40);
+    CHECK(full.frontier_nodes().size() > 5);
+  }
+  // The promise did spare work (otherwise this test compares the full re-test with itself).
+  CHECK(skipped > updates);
+}
+
+TEST_CASE("a promise that is not finite re-tests every frontier node", "[roadmap][builder]") {
+  OccupancyGrid truth = random_rooms(3, 120, 80, 8);
+  clear_disc(truth, {6, 6}, 1.0);
+  OccupancyGrid belief(truth.width(), truth.height(), truth.resolution());
+  RoadmapBuilder b(RoadmapParams{}, 1);
+  explore(b, truth, belief, {6, 6}, 10);
+  REQUIRE(b.frontier_nodes().size() > 0);
+  const Point2 at = b.graph()[b.robot_vertex()].position;
+  const Pose2 robot{at.x, at.y, 0.0};
+  b.update(belief, {}, robot);  // settles: the updates below change nothing
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  b.expect_changes_within({nan, 0.0}, {1.0, 1.0});
+  b.update(belief, {}, robot);
+  CHECK(b.last_update().frontiers_skipped == 0);
+  CHECK(b.last_update().witnesses_checked == b.frontier_nodes().size());
+  // A promise far from every frontier node skips them all; no promise skips none.
+  b.expect_changes_within({-100.0, -100.0}, {-99.0, -99.0});
+  b.update(belief, {}, robot);
+  CHECK(b.last_update().witnesses_checked == 0);
+  CHECK(b.last_update().frontiers_skipped == b.frontier_nodes().size());
+  b.update(belief, {}, robot);
+  CHECK(b.last_update().frontiers_skipped == 0);
+}

@@ -62,6 +62,7 @@ struct RoadmapUpdateStats {
   std::size_t nodes_added = 0;  ///< sampled nodes kept, plus a new path node
   std::size_t edges_added = 0;
   std::size_t witnesses_checked = 0;    ///< frontier nodes whose witness was re-checked
+  std::size_t frontiers_skipped = 0;    ///< frontier nodes far from every promised change
   std::size_t frontiers_rescanned = 0;  ///< frontier nodes whose witness died (full re-test)
   std::size_t frontiers_removed = 0;
   std::size_t known_rechecked = 0;     ///< known nodes near the new cells re-tested
@@ -80,6 +81,15 @@ class RoadmapBuilder {
   /// observed free cells, and updates the frontier nodes. `newly_free` cells outside `belief`
   /// or not free in it are skipped; an empty belief makes the call a no-op.
   void update(const OccupancyGrid& belief, std::span<const CellIndex> newly_free, Pose2 robot);
+
+  /// A promise for the next `update`: until then the belief changes only inside the boxes
+  /// given here (map frame, metres; e.g. a scan's range around the robot, a prior patch's
+  /// extent). That update then re-tests only the frontier nodes near a box, i.e. those whose
+  /// clearance disc or witness can contain a changed cell; the others keep their status,
+  /// which is exact because their cells did not change. Without a promise an update re-tests
+  /// every frontier node (the reference the tests compare against). `update` and `reset`
+  /// clear the promise.
+  void expect_changes_within(Point2 lo, Point2 hi);
 
   /// Odometry-drift correction: shifts the nodes added since `from` (vertex indices grow with
   /// insertion, so these are vertices from..end) by `offset`, moves them in the spatial hash,
@@ -155,6 +165,7 @@ class RoadmapBuilder {
   std::vector<RoadmapVertex> path_;
   std::vector<RoadmapVertex> frontiers_;
   std::vector<RoadmapVertex> retest_;  ///< nodes moved by a loop-closure offset
+  std::vector<std::pair<Point2, Point2>> change_boxes_;  ///< expect_changes_within, until update
   RoadmapVertex robot_vertex_ = no_vertex;
   double sample_carry_ = 0.0;  ///< fractional candidate count carried to the next scan
   RoadmapUpdateStats stats_;
