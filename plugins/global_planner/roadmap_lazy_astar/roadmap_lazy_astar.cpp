@@ -36,6 +36,7 @@ void RoadmapLazyAstar::reset() {
   route_.clear();
   waypoint_.reset();
   to_goal_ = false;
+  components_ = RoadmapComponents{};
 }
 
 void RoadmapLazyAstar::begin(const PlanningContext& ctx) {
@@ -46,14 +47,15 @@ void RoadmapLazyAstar::begin(const PlanningContext& ctx) {
 }
 
 std::optional<std::vector<RoadmapVertex>> RoadmapLazyAstar::lazy_astar(
-    const PlanningContext& ctx, RoadmapVertex target) const {
+    const PlanningContext& ctx, RoadmapVertex target) {
   for (int attempt = 0; attempt < p_.lazy_attempts; ++attempt) {
     auto path = astar(*ctx.roadmap, ctx.robot_vertex, target);
     if (!path) return path;
     const auto blocked =
         blocked_edges(*ctx.roadmap, *ctx.belief, *path, ctx.robot_vertex, ctx.robot_radius);
     if (blocked.empty()) return path;
-    for (const auto& [a, b] : blocked) ctx.editor->remove_edge(a, b);
+    for (const auto& [a, b] : blocked)
+      if (ctx.editor->remove_edge(a, b)) components_.invalidate();
   }
   return std::nullopt;
 }
@@ -108,8 +110,8 @@ Result<std::optional<GlobalPlan>> RoadmapLazyAstar::plan_to_goal(const PlanningC
     const auto q = std::find_if(approach_.begin(), approach_.end(),
                                 [&](Point2 a) { return !sweep_collides(belief, from, a, r, true); });
     if (q == approach_.end()) continue;  // this node sees no approach point
-    if (!std::exchange(marked, true)) mark_connected(g, ctx.robot_vertex, reachable_);
-    if (v >= reachable_.size() || !reachable_[v]) continue;
+    if (!std::exchange(marked, true)) components_.update(g);
+    if (!components_.connected(ctx.robot_vertex, v)) continue;
     auto path = lazy_astar(ctx, v);
     if (!path) continue;  // cut off by the lazy checks: try the next node
     GlobalPlan plan = keep(ctx, std::move(*path), goal, true);
@@ -134,10 +136,10 @@ Result<void> RoadmapLazyAstar::filter(const PlanningContext& ctx, PolicyInput& i
   // Nodes outside the robot's part of the roadmap cannot be planned to (a node whose edges all
   // failed): they are not offered rather than tried and blacklisted, since the blacklist radius
   // would also take reachable nodes next to them.
-  mark_connected(*ctx.roadmap, ctx.robot_vertex, reachable_);
+  components_.update(*ctx.roadmap);
   std::erase_if(input.action_indices, [&](std::int32_t a) {
     const RoadmapVertex v = input.vertices[static_cast<std::size_t>(a)];
-    return v != no_vertex && (v >= reachable_.size() || !reachable_[v]);
+    return v != no_vertex && !components_.connected(ctx.robot_vertex, v);
   });
   return ok();
 }
@@ -168,7 +170,7 @@ Result<std::optional<GlobalPlan>> RoadmapLazyAstar::recover(const PlanningContex
     // margin, could not drive it (typically a corner cut close): the edge the robot is nearest
     // to goes, so the next plan routes around it instead of sending the robot back.
     if (const std::size_t i = nearest_segment(*ctx.roadmap, route_, ctx.robot.position()))
-      ctx.editor->remove_edge(route_[i - 1], route_[i]);
+      if (ctx.editor->remove_edge(route_[i - 1], route_[i])) components_.invalidate();
     route_.clear();
   }
   if (waypoint_) blacklist_.push_back(*waypoint_);

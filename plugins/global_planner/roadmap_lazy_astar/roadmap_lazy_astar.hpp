@@ -24,6 +24,7 @@
 
 #include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/params.hpp"
+#include "pegnav/roadmap/planning.hpp"
 
 namespace pegnav::planning {
 
@@ -72,7 +73,7 @@ class RoadmapLazyAstar {
  private:
   void begin(const PlanningContext& ctx);
   std::optional<std::vector<RoadmapVertex>> lazy_astar(const PlanningContext& ctx,
-                                                       RoadmapVertex target) const;
+                                                       RoadmapVertex target);
   GlobalPlan keep(const PlanningContext& ctx, std::vector<RoadmapVertex> route, Point2 waypoint,
                   bool to_goal);
 
@@ -86,7 +87,7 @@ class RoadmapLazyAstar {
   // Scratch buffers (reused between calls).
   std::vector<Point2> approach_;
   std::vector<std::pair<double, RoadmapVertex>> near_;
-  std::vector<char> reachable_;
+  RoadmapComponents components_;  ///< which nodes the robot's part of the roadmap holds
 };
 static_assert(GlobalPlanner<RoadmapLazyAstar>);
 

@@ -46,6 +46,30 @@ std::vector<Point2> subgoals(const Roadmap& graph, std::span<const RoadmapVertex
 /// avoid allocations).
 void mark_connected(const Roadmap& graph, RoadmapVertex from, std::vector<char>& out);
 
+/// The connected components of a roadmap, kept up to date between calls (union-find): the
+/// builder only adds vertices and edges, and new edges are appended to the graph's edge list,
+/// so `update` costs O(new edges) after a call on the same graph. After an edge removal
+/// (`invalidate`), a roadmap that shrank or one whose edge list does not extend the last one it
+/// saw, it rebuilds in O(V + E). Between updates the answers describe the graph at the last
+/// update.
+class RoadmapComponents {
+ public:
+  void update(const Roadmap& graph);
+  /// An edge was removed: the next update rebuilds (the answers until then stay as they were).
+  void invalidate() noexcept { valid_ = false; }
+  /// True when `a` and `b` are vertices of the last update's graph and connected in it.
+  bool connected(RoadmapVertex a, RoadmapVertex b);
+
+ private:
+  RoadmapVertex find(RoadmapVertex v);
+
+  std::vector<RoadmapVertex> parent_;
+  const Roadmap* graph_ = nullptr;
+  bool valid_ = false;
+  std::size_t edges_ = 0;                               ///< edges merged so far
+  RoadmapVertex last_source_ = 0, last_target_ = 0;     ///< the last edge merged
+};
+
 /// The index i (>= 1) of the segment path[i-1]-path[i] nearest to `p`, the first on ties;
 /// 0 when `path` has fewer than two vertices.
 std::size_t nearest_segment(const Roadmap& graph, std::span<const RoadmapVertex> path, Point2 p);
