@@ -104,15 +104,30 @@ void BM_decision_step(benchmark::State& st, const std::string& policy) {
 }
 
 /// Navigator::step with a decision in every call (`replan_steps: 1`), a 720-ray scan, at a
-/// roadmap of `range(0)` nodes or more with the default roadmap density: the generated complex
-/// map is scaled up (`range(1)` times its width and height) and the robot explores it along
-/// ground-truth shortest paths to seeded random free cells (never within 2 m of the goal),
-/// scanning every 0.5 m, until the roadmap has grown that big. The robot then stands still, so
-/// the roadmap update sees no new cells (its cost while exploring is in BM_roadmap_update).
-/// Counters: mean microseconds per part of the step, and the sizes reached.
+/// roadmap of about `range(0)` nodes (default roadmap density) and a policy graph of about 100
+/// nodes, as issue 14 asks. The large roadmap comes from prior knowledge: the first step hands
+/// the navigator the ground truth of a generated complex map (scaled up by `prior_scale` per
+/// side) as a nav_msgs/OccupancyGrid-shaped patch, except for square holes the prior does not
+/// know: one around the goal (so the goal is unseen and every decision goes through the
+/// extractor and the policy) and `prior_holes` more at seeded free cells far from the start.
+/// The frontier nodes are those along the holes' edges. The robot then drives 20 m along the
+/// ground-truth shortest path towards the goal, scanning every 0.5 m (its own trajectory: the
+/// path part of G_p), and stands still, so the roadmap update sees no new cells (its cost while
+/// exploring is in BM_roadmap_update). Counters: mean microseconds per part of the step, and
+/// the sizes reached (roadmap nodes, policy-graph nodes).
+struct StepBenchSetup {
+  int scale;   ///< map width and height multiplied by this
+  int holes;   ///< unknown squares besides the one around the goal
+};
+
+StepBenchSetup step_setup(std::size_t target) {
+  if (target <= 1000) return {1, 4};
+  return {3, 5};
+}
+
 void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   const auto target = static_cast<std::size_t>(st.range(0));
-  const int scale = static_cast<int>(st.range(1));
+  const StepBenchSetup setup = step_setup(target);
   auto p = make_pipeline(policy, "kinematic",
                          {"motion_controller.replan_steps=1", "max_steps=10000000",
                           "episode_time_limit=0"});
@@ -121,20 +136,54 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
     return;
   }
   GeneratorParams gp;
-  gp.width *= scale;
-  gp.height *= scale;
+  gp.width *= setup.scale;
+  gp.height *= setup.scale;
   const Scenario s = generate_dungeon(Difficulty::complex, 3, gp).value();
+  const OccupancyGrid& g = s.ground_truth;
   Navigator nav(*p, NavigatorOptions{&s});
-  if (!nav.reset(s.start, s.goals, extent_of(s.ground_truth), 3)) {
+  if (!nav.reset(s.start, s.goals, extent_of(g), 3)) {
     st.SkipWithError("reset failed");
     return;
   }
+  // The prior: the ground truth with unknown holes (side 10 m).
+  std::vector<std::int8_t> prior(static_cast<std::size_t>(g.width()) * g.height());
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x)
+      prior[g.index({x, y})] = g.at(CellIndex{x, y}) == Cell::free ? 0 : 100;
+  std::vector<Point2> centres{s.goals[0]};
+  {
+    std::vector<Point2> free;
+    for (int y = 0; y < g.height(); y += 4)
+      for (int x = 0; x < g.width(); x += 4) {
+        const Point2 q = g.center(CellIndex{x, y});
+        if (g.at(CellIndex{x, y}) == Cell::free && distance(q, s.start.position()) > 50.0 &&
+            distance(q, s.goals[0]) > 20.0)
+          free.push_back(q);
+      }
+    std::mt19937_64 picks{7};
+    for (int i = 0; i < setup.holes && !free.empty(); ++i)
+      centres.push_back(free[uniform_index(picks, free.size())]);
+  }
+  const int half = static_cast<int>(std::round(5.0 / g.resolution()));
+  for (const Point2 c : centres) {
+    const CellIndex k = g.to_cell(c);
+    for (int y = k.y - half; y < k.y + half; ++y)
+      for (int x = k.x - half; x < k.x + half; ++x)
+        if (g.contains({x, y})) prior[g.index({x, y})] = -1;
+  }
+  GridPatch patch;
+  patch.resolution = g.resolution();
+  patch.origin = Pose2{g.origin().x, g.origin().y, 0.0};
+  patch.width = g.width();
+  patch.height = g.height();
+  patch.data = prior;
+
   Lidar lidar;
   std::mt19937_64 rng{1};
   Scan scan;
   std::vector<float> ranges;
-  auto observe = [&](Pose2 pose) {
-    lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
+  auto observe = [&](Pose2 pose, const GridPatch* with) {
+    lidar.scan_into(g, pose, {}, rng, scan);
     ranges.resize(scan.ranges.size());
     for (std::size_t i = 0; i < ranges.size(); ++i)
       ranges[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
@@ -144,36 +193,36 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
     o.scan.angle_min = -M_PI;
     o.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
     o.scan.range_max = 16.0;
+    o.prior = with;
     return nav.step(o);
   };
-  std::vector<Point2> free;
-  const OccupancyGrid& g = s.ground_truth;
-  for (int y = 0; y < g.height(); y += 4)
-    for (int x = 0; x < g.width(); x += 4)
-      if (g.at(CellIndex{x, y}) == Cell::free) free.push_back(g.center(CellIndex{x, y}));
+  auto ended = [&](const Result<Command>& c, const char* when) {
+    if (c && c->state == NavigationState::driving) return false;
+    const std::string why = std::string("the navigation ended ") + when + ": " +
+                            (c ? c->reason : c.error().message) + " (roadmap " +
+                            std::to_string(boost::num_vertices(nav.roadmap())) + " nodes, " +
+                            std::to_string(nav.policy_graph().action_indices.size()) +
+                            " reachable frontier nodes)";
+    st.SkipWithError(why.c_str());
+    return true;
+  };
   Pose2 pose = s.start;
-  std::mt19937_64 picks{7};
-  for (int leg = 0; leg < 400 && boost::num_vertices(nav.roadmap()) < target; ++leg) {
-    const Point2 to = free[uniform_index(picks, free.size())];
-    for (const Point2 q : shortest_path(g, pose.position(), to, 0.25)) {
-      if (boost::num_vertices(nav.roadmap()) >= target) break;
-      if (distance(q, s.goals[0]) < 2.0) break;        // never finish the task
-      if (distance(q, pose.position()) < 0.5) continue;  // a scan every 0.5 m
+  if (ended(observe(pose, &patch), "on the prior")) return;
+  double travelled = 0.0;
+  const auto route = shortest_path(g, pose.position(), s.goals[0], 0.25);
+  for (std::size_t i = 1; i < route.size() && travelled < 20.0; ++i) {
+    const double len = distance(route[i - 1], route[i]);
+    for (double along = 0.5; along <= len && travelled < 20.0; along += 0.5) {  // every 0.5 m
+      const Point2 q = route[i - 1] + (along / len) * (route[i] - route[i - 1]);
+      travelled += 0.5;
       pose = Pose2{q.x, q.y, 0.0};
-      if (auto c = observe(pose); !c || c->state != NavigationState::driving) {
-        st.SkipWithError("the navigation ended while building the roadmap");
-        return;
-      }
+      if (ended(observe(pose, nullptr), "while driving")) return;
     }
   }
   StepTiming sum;
   std::size_t nodes = 0;
   for (auto _ : st) {
-    auto c = observe(pose);
-    if (!c || c->state != NavigationState::driving) {
-      st.SkipWithError("the navigation ended");
-      return;
-    }
+    if (ended(observe(pose, nullptr), "")) return;
     const StepTiming& t = nav.last_timing();
     sum.sensing += t.sensing;
     sum.roadmap += t.roadmap;
@@ -191,6 +240,7 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   st.counters["planning_us"] = sum.planning / n;
   st.counters["control_us"] = sum.control / n;
   st.counters["policy_nodes"] = static_cast<double>(nodes);
+  st.counters["frontier_nodes"] = static_cast<double>(nav.policy_graph().action_indices.size());
   st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(nav.roadmap()));
 }
 
@@ -228,13 +278,13 @@ BENCHMARK_CAPTURE(BM_decision_step, optimistic, std::string("optimistic"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_decision_step, oracle, std::string("oracle"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"))
-    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"))
-    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, random, std::string("random"))
-    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"))
-    ->Args({1000, 2})->Args({10000, 6})->Unit(benchmark::kMicrosecond);
+    ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 // 50 complex episodes, one thread, run once (minutes of work: filter it in on purpose).
 BENCHMARK_CAPTURE(BM_eval_throughput, waypoint, std::string("waypoint"))
     ->Arg(50)

@@ -134,3 +134,60 @@ TEST_CASE("nearest_segment picks the segment of a path closest to a point",
   CHECK(nearest_segment(g, std::vector<RoadmapVertex>{2}, {0, 0}) == 0);
   CHECK(nearest_segment(g, {}, {0, 0}) == 0);
 }
+
+TEST_CASE("RoadmapComponents kept up to date equal a traversal after every change",
+          "[roadmap][planning]") {
+  // A roadmap that grows by vertices and edges, now and then loses an edge (reported through
+  // invalidate, as the planner does) or is cleared for a new episode.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    INFO("seed " << seed);
+    std::mt19937_64 rng(seed);
+    Roadmap g;
+    RoadmapComponents comps;
+    std::vector<char> reach;
+    std::size_t incremental = 0;
+    for (int round = 0; round < 300; ++round) {
+      const double r = uniform01(rng);
+      const auto n = boost::num_vertices(g);
+      if (r < 0.3 || n < 2) {
+        add_node(g, {uniform_real(rng, 0.0, 10.0), uniform_real(rng, 0.0, 10.0)});
+      } else if (r < 0.85) {
+        const auto a = uniform_index(rng, n), b = uniform_index(rng, n);
+        if (a != b && !boost::edge(a, b, g).second) connect(g, a, b);
+      } else if (r < 0.97) {
+        if (boost::num_edges(g) > 0) {
+          auto e = boost::edges(g).first;
+          std::advance(e, static_cast<long>(uniform_index(rng, boost::num_edges(g))));
+          boost::remove_edge(*e, g);
+          comps.invalidate();
+        }
+      } else {
+        g.clear();
+      }
+      comps.update(g);
+      incremental += r < 0.85 && n >= 2;
+      const auto m = boost::num_vertices(g);
+      for (int probe = 0; probe < 5 && m > 0; ++probe) {
+        const RoadmapVertex from = uniform_index(rng, m);
+        mark_connected(g, from, reach);
+        for (RoadmapVertex v = 0; v < m; ++v) REQUIRE(comps.connected(from, v) == (reach[v] != 0));
+      }
+      CHECK_FALSE(comps.connected(0, m));  // outside the graph
+    }
+    CHECK(incremental > 100);
+  }
+}
+
+TEST_CASE("A* gives the same path when called again and after other searches",
+          "[roadmap][planning]") {
+  // The per-thread workspace must leave nothing behind: repeated and interleaved searches on
+  // graphs of different sizes agree with the first answer.
+  const Roadmap big = random_graph(7, 60, 0.08), small = random_graph(8, 15, 0.3);
+  std::vector<std::optional<std::vector<RoadmapVertex>>> first;
+  for (RoadmapVertex t = 0; t < 60; ++t) first.push_back(astar(big, 0, t));
+  for (int round = 0; round < 3; ++round)
+    for (RoadmapVertex t = 0; t < 60; ++t) {
+      (void)astar(small, t % 15, (t * 7) % 15);
+      REQUIRE(astar(big, 0, t) == first[t]);
+    }
+}
