@@ -128,9 +128,12 @@ StepBenchSetup step_setup(std::size_t target) {
 void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   const auto target = static_cast<std::size_t>(st.range(0));
   const StepBenchSetup setup = step_setup(target);
+  // The robot stands still on purpose: the controller's stuck detector is off
+  // (stuck_progress 0), otherwise each "stuck" would cut an edge at the robot and blacklist
+  // its waypoint, and the state would drift until no frontier is reachable.
   auto p = make_pipeline(policy, "kinematic",
-                         {"motion_controller.replan_steps=1", "max_steps=10000000",
-                          "episode_time_limit=0"});
+                         {"motion_controller.replan_steps=1", "motion_controller.stuck_progress=0",
+                          "max_steps=10000000", "episode_time_limit=0"});
   if (!p) {
     st.SkipWithError(p.error().message.c_str());
     return;
