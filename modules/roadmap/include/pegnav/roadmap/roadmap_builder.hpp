@@ -82,9 +82,9 @@ class RoadmapBuilder {
   /// or not free in it are skipped; an empty belief makes the call a no-op.
   void update(const OccupancyGrid& belief, std::span<const CellIndex> newly_free, Pose2 robot);
 
-  /// A promise for the next `update`: until then the belief changes only inside the boxes
-  /// given here (map frame, metres; e.g. a scan's range around the robot, a prior patch's
-  /// extent). That update then re-tests only the frontier nodes near a box, i.e. those whose
+  /// A promise for the next `update`: until then the belief changes only in cells whose
+  /// centres lie inside the boxes given here (map frame, metres; e.g. a scan's range around
+  /// the robot, a prior patch's extent, grown by a cell or two). That update then re-tests only the frontier nodes near a box, i.e. those whose
   /// clearance disc or witness can contain a changed cell; the others keep their status,
   /// which is exact because their cells did not change. Without a promise an update re-tests
   /// every frontier node (the reference the tests compare against). `update` and `reset`
