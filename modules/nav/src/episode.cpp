@@ -62,7 +62,7 @@ class SimulatedEpisode {
   EpisodeResult run(EpisodeRecording* rec);
 
  private:
-  /// The scan at the current pose, as a LaserScan (no return: +inf).
+  /// The scan at the current pose, as a LaserScan (no return: +inf); its trace in `trace_`.
   LaserScan sense();
 
   const NavigatorParams& params_;
@@ -75,14 +75,13 @@ class SimulatedEpisode {
   Crowd crowd_;
   Pose2 pose_{};
   Scan scan_;
+  ScanTrace trace_;  ///< the sensor's traversal of `scan_`, handed to the Navigator with it
   std::vector<float> ranges_;
 };
 
 LaserScan SimulatedEpisode::sense() {
-  lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_);
-  ranges_.resize(scan_.ranges.size());
-  for (std::size_t i = 0; i < ranges_.size(); ++i)
-    ranges_[i] = scan_.hit[i] ? scan_.ranges[i] : std::numeric_limits<float>::infinity();
+  lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_, &trace_);
+  laser_ranges(scan_, ranges_);
   LaserScan s;
   s.ranges = ranges_;
   s.angle_min = -M_PI;
@@ -163,6 +162,7 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
     obs.pose = pose_;
     obs.stamp = t;
     obs.scan = sense();
+    obs.trace = &trace_;
     obs.obstacles = crowd_.obstacles();  // the Navigator keeps those within its LiDAR range
     obs.bumped = std::exchange(bumped, false);
     auto cmd = nav_.step(obs);
