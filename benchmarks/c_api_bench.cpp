@@ -77,9 +77,7 @@ void BM_c_api_step_overhead(benchmark::State& st, const std::string& policy) {
   std::uint64_t episodes = 0, i = 0;
   for (auto _ : st) {
     lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
-    ranges.resize(scan.ranges.size());
-    for (std::size_t k = 0; k < ranges.size(); ++k)
-      ranges[k] = scan.hit[k] ? scan.ranges[k] : std::numeric_limits<float>::infinity();
+    laser_ranges(scan, ranges);
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;

@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <limits>
 #include <random>
 
 #include "pegnav/core/random.hpp"
@@ -135,9 +134,7 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   std::vector<float> ranges;
   auto observe = [&](Pose2 pose) {
     lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
-    ranges.resize(scan.ranges.size());
-    for (std::size_t i = 0; i < ranges.size(); ++i)
-      ranges[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
+    laser_ranges(scan, ranges);
     Observation o;
     o.pose = pose;
     o.scan.ranges = ranges;

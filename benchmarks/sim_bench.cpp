@@ -175,27 +175,6 @@ void BM_sim_scan_integrate(benchmark::State& st) {
 }
 BENCHMARK(BM_sim_scan_integrate)->ComputeStatistics("min", fastest)->Unit(benchmark::kMicrosecond);
 
-/// The same with the fused path of the simulated episodes: the update reuses the sensor's
-/// record of its traversal (`ScanTrace`) instead of tracing the beams again.
-void BM_sim_scan_integrate_fused(benchmark::State& st) {
-  const auto& w = world();
-  const Lidar lidar;
-  std::mt19937_64 rng(1);
-  auto belief = unknown_like(w.truth);
-  Scan s;
-  ScanTrace trace;
-  std::vector<CellIndex> fresh;
-  std::size_t k = 0;
-  for (auto _ : st) {
-    lidar.scan_into(w.truth, w.poses[k++ % w.poses.size()], {}, rng, s, &trace);
-    fresh.clear();
-    benchmark::DoNotOptimize(integrate(belief, s, &fresh, &trace));
-  }
-}
-BENCHMARK(BM_sim_scan_integrate_fused)
-    ->ComputeStatistics("min", fastest)
-    ->Unit(benchmark::kMicrosecond);
-
 void BM_sim_local_window(benchmark::State& st) {
   const auto& w = world();
   auto belief = w.truth;  // content does not matter for a copy

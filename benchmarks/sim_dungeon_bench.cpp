@@ -13,9 +13,7 @@ namespace {
 
 using namespace pegnav;
 
-/// `fused`: the sensor records its traversal (`ScanTrace`) and the update reuses it, as the
-/// simulated episodes do.
-void run_dungeon(benchmark::State& st, bool fused) {
+void BM_sim_scan_integrate_dungeon(benchmark::State& st) {
   const Scenario s = generate_dungeon(Difficulty::complex, static_cast<std::uint64_t>(st.range(0)))
                          .value();
   const OccupancyGrid& truth = s.ground_truth;
@@ -32,25 +30,16 @@ void run_dungeon(benchmark::State& st, bool fused) {
   OccupancyGrid belief(truth.width(), truth.height(), truth.resolution(), truth.origin(),
                        Cell::unknown);
   Scan scan;
-  ScanTrace trace;
   std::vector<CellIndex> fresh;
   std::size_t k = 0;
   for (auto _ : st) {
-    lidar.scan_into(truth, poses[k++ % poses.size()], {}, rng, scan, fused ? &trace : nullptr);
+    lidar.scan_into(truth, poses[k++ % poses.size()], {}, rng, scan);
     fresh.clear();
-    benchmark::DoNotOptimize(integrate(belief, scan, &fresh, fused ? &trace : nullptr));
+    benchmark::DoNotOptimize(integrate(belief, scan, &fresh));
   }
   st.counters["poses"] = static_cast<double>(poses.size());
 }
 
-void BM_sim_scan_integrate_dungeon(benchmark::State& st) { run_dungeon(st, false); }
-void BM_sim_scan_integrate_dungeon_fused(benchmark::State& st) { run_dungeon(st, true); }
-
 }  // namespace
 
 BENCHMARK(BM_sim_scan_integrate_dungeon)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_sim_scan_integrate_dungeon_fused)
-    ->Arg(1)
-    ->Arg(2)
-    ->Arg(3)
-    ->Unit(benchmark::kMicrosecond);

@@ -2,9 +2,9 @@
 // as modules/nav/test/navigator_test.cpp's `drive`, on pegnav::Navigator directly.
 #include "sim_shim.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -27,6 +27,7 @@ struct sim_world {
   RobotParams robot;
   std::mt19937_64 noise;
   Scan scan;
+  std::vector<float> ranges;  // the scan's ranges in LaserScan shape
 };
 
 namespace {
@@ -86,9 +87,9 @@ size_t sim_world_beams(const sim_world* w) {
 void sim_world_scan(sim_world* w, const pegnav_pose* pose, float* ranges, size_t capacity,
                     pegnav_scan* scan) {
   w->lidar.scan_into(w->scenario.ground_truth, cpp(*pose), {}, w->noise, w->scan);
-  const size_t n = std::min(capacity, w->scan.ranges.size());
-  for (size_t i = 0; i < n; ++i)  // ROS: +inf for "no return"
-    ranges[i] = w->scan.hit[i] ? w->scan.ranges[i] : std::numeric_limits<float>::infinity();
+  laser_ranges(w->scan, w->ranges);  // ROS: +inf for "no return"
+  const size_t n = std::min(capacity, w->ranges.size());
+  std::copy_n(w->ranges.begin(), n, ranges);
   scan->ranges = ranges;
   scan->count = n;
   scan->angle_min = -M_PI;
@@ -128,9 +129,7 @@ pegnav_state sim_world_reference(sim_world* w, uint64_t seed, uint64_t* steps,
   *travelled = 0.0;
   for (double t = 0.0;; ++*steps) {
     const Scan scan = lidar.scan(s.ground_truth, pose, {}, noise);
-    ranges.resize(scan.ranges.size());
-    for (std::size_t i = 0; i < ranges.size(); ++i)
-      ranges[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
+    laser_ranges(scan, ranges);
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;

@@ -6,9 +6,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <random>
 #include <string>
 
@@ -319,6 +319,7 @@ struct PyLidar {
   Lidar lidar;
   std::mt19937_64 rng;
   Scan scan;
+  std::vector<float> ranges;  // the scan's ranges in LaserScan shape
 };
 
 }  // namespace
@@ -693,10 +694,9 @@ PYBIND11_MODULE(_pegnav, m) {
            [](PyLidar& l, const World& w, py::object pose) {
              const Pose2 p = pose_of(pose, "pose");
              l.lidar.scan_into(w.s.ground_truth, p, {}, l.rng, l.scan);
-             py::array_t<float> out(static_cast<py::ssize_t>(l.scan.ranges.size()));
-             for (std::size_t i = 0; i < l.scan.ranges.size(); ++i)
-               out.mutable_data()[i] = l.scan.hit[i] ? l.scan.ranges[i]
-                                                     : std::numeric_limits<float>::infinity();
+             laser_ranges(l.scan, l.ranges);
+             py::array_t<float> out(static_cast<py::ssize_t>(l.ranges.size()));
+             std::copy(l.ranges.begin(), l.ranges.end(), out.mutable_data());
              return out;
            },
            "world"_a, "pose"_a, "Ranges (float32; inf: no return) at pose (x, y, theta).")

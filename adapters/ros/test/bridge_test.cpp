@@ -6,7 +6,6 @@
 #include "built_plugins.hpp"
 
 #include <cmath>
-#include <limits>
 #include <random>
 #include <set>
 
@@ -69,8 +68,7 @@ struct Robot {
     s.angle_increment = static_cast<float>(2 * M_PI / static_cast<double>(scan.angles.size()));
     s.range_min = 0.0;
     s.range_max = 16.0;
-    for (std::size_t i = 0; i < scan.ranges.size(); ++i)
-      s.ranges.push_back(scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity());
+    s.ranges = laser_ranges(scan);
     b.on_scan(std::move(s), now);
   }
 };

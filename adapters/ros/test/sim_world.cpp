@@ -1,7 +1,6 @@
 #include "sim_world.hpp"
 
 #include <cmath>
-#include <limits>
 #include <random>
 
 #include "pegnav/mapgen/generator.hpp"
@@ -60,9 +59,7 @@ void SimWorld::scan(const Pose& pose, std::vector<float>& ranges, double& angle_
   Scan& s = impl_->out;
   impl_->lidar.scan_into(impl_->scenario.ground_truth, Pose2{pose.x, pose.y, pose.theta}, {},
                          impl_->rng, s);
-  ranges.resize(s.ranges.size());
-  for (std::size_t i = 0; i < s.ranges.size(); ++i)
-    ranges[i] = s.hit[i] ? s.ranges[i] : std::numeric_limits<float>::infinity();
+  laser_ranges(s, ranges);
   angle_min = s.angles.front();
   angle_increment = 2 * M_PI / static_cast<double>(s.angles.size());
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <utility>
 
@@ -62,7 +61,7 @@ class SimulatedEpisode {
   EpisodeResult run(EpisodeRecording* rec);
 
  private:
-  /// The scan at the current pose, as a LaserScan (no return: +inf); its trace in `trace_`.
+  /// The scan at the current pose, as a LaserScan (no return: +inf).
   LaserScan sense();
 
   const NavigatorParams& params_;
@@ -75,12 +74,11 @@ class SimulatedEpisode {
   Crowd crowd_;
   Pose2 pose_{};
   Scan scan_;
-  ScanTrace trace_;  ///< the sensor's traversal of `scan_`, handed to the Navigator with it
   std::vector<float> ranges_;
 };
 
 LaserScan SimulatedEpisode::sense() {
-  lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_, &trace_);
+  lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_);
   laser_ranges(scan_, ranges_);
   LaserScan s;
   s.ranges = ranges_;
@@ -162,7 +160,6 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
     obs.pose = pose_;
     obs.stamp = t;
     obs.scan = sense();
-    obs.trace = &trace_;
     obs.obstacles = crowd_.obstacles();  // the Navigator keeps those within its LiDAR range
     obs.bumped = std::exchange(bumped, false);
     auto cmd = nav_.step(obs);

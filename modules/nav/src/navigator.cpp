@@ -218,7 +218,7 @@ void Navigator::Impl::sense(const Observation& obs) {
     }
   }
   newly_free.clear();
-  if (n > 0) integrate(belief, scan, &newly_free, obs.trace);
+  if (n > 0) integrate(belief, scan, &newly_free);
   if (const GridPatch* g = obs.prior) {
     const double c = std::cos(g->origin.theta), sn = std::sin(g->origin.theta);
     for (int y = 0; y < g->height; ++y)

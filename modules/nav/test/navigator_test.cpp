@@ -57,9 +57,7 @@ Outcome drive(Navigator& nav, const Scenario& s, std::uint64_t seed) {
   Outcome out;
   for (double t = 0.0;; ++out.steps) {
     const Scan scan = lidar.scan(s.ground_truth, pose, {}, noise);
-    ranges.resize(scan.ranges.size());
-    for (std::size_t i = 0; i < ranges.size(); ++i)  // ROS: +inf for "no return"
-      ranges[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
+    laser_ranges(scan, ranges);  // ROS: +inf for "no return"
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;

@@ -300,117 +300,9 @@ void trace_two(Belief& m, Trace a, Trace b, double ea, double eb) {
   m.close_pair();
 }
 
-/// Whether the update of beam `t` can be read off the sensor's record `tb` of the same beam,
-/// bit for bit (the fused path, docs/sim.md).
-///
-/// On the belief's lattice, which is the truth's, the update's traversal of a beam walks the
-/// sensor's cells with the same crossing parameters (the same ray set-up, the same sums), and
-/// takes crossings while they are <= `limit`. The range went through float metres and back
-/// (`t * res` rounded to float, then `/ res`, clamped to `far`), so `R` is not the sensor's
-/// crossing; but when the last recorded crossing is <= `limit` and the next one is beyond it,
-/// the update takes exactly the recorded crossings and ends in the recorded last cell, whatever
-/// the round trip did. Everything else it does follows from how the beam ended:
-/// - `range` and a beam without return: the last cell is freed if it was entered before
-///   `R - tol` (`t_last`);
-/// - `side` and a static return: the last cell (the one hit) becomes occupied;
-/// - `corner` and a static return: the update stops at that corner crossing (nothing
-///   marked) when it lies within `tol` of `R`, checked here.
-/// The update's corner rule (stop at a corner crossing within `tol` of `R` when the beam
-/// returned) can fire at no earlier crossing: after a corner crossing both parameters grow by
-/// 1 / |d| >= 1 cell, so an earlier corner lies >= 1 - tie_eps before `t_last`, and
-/// `t_last <= R + tol` puts it more than `tol` before `R` as long as `tol < 0.4` (`R < 1e5`).
-/// Anything else (a dynamic return, a noisy range that moved the end, a mismatch of kinds)
-/// declines, and the pair is traced as usual.
-bool replayable(const ScanTrace::Beam& tb, const Trace& t) {
-  if (t.done) return true;  // the update marks nothing for this beam
-  if (!(t.R < 1e5)) return false;
-  switch (tb.end) {
-    case ScanTrace::End::range:
-      return t.end == End::none && tb.t_last <= t.limit && tb.t_next > t.limit;
-    case ScanTrace::End::side:
-      return t.end == End::static_hit && tb.t_last <= t.limit && tb.t_next > t.limit;
-    case ScanTrace::End::corner:
-      return t.end == End::static_hit && tb.t_last <= t.limit && std::abs(tb.t_last - t.R) <= t.tol;
-    default:
-      return false;
-  }
-}
-
-/// The update of a beam that `replayable` accepted, from its recorded moves: each cell left
-/// at a crossing is freed (the sensor's own cell only past the tie tolerance), then the end
-/// rule of its kind. The keys and marks are the traversal's (`Belief::free`: crossing number,
-/// and whether a corner crossing came before).
-void replay(Belief& m, const Trace& t, const ScanTrace::Beam& tb, const ScanTrace::Move* moves,
-            int beam) {
-  using Move = ScanTrace::Move;
-  if (t.done) return;
-  const std::ptrdiff_t oj = tb.major_offset, on = tb.minor_offset;
-  const std::ptrdiff_t step[4] = {oj, on + oj, on, on + oj};
-  Cell* p = m.cells + tb.origin;
-  std::size_t j = 0;
-  bool cornered = false;
-  auto leave = [&](Cell * c, std::size_t k) __attribute__((always_inline)) {
-    if (static_cast<std::uint8_t>(*c) >= 2) [[unlikely]]
-      m.free(c, beam, k, cornered);
-  };
-  std::uint32_t i = 0;
-  if (tb.count > 0 && !tb.free_origin) {  // the first crossing leaves the cell unmarked
-    const Move mv = moves[0];
-    if (mv == Move::minor_major) leave(p + on, 1);
-    p += step[static_cast<int>(mv)];
-    j = mv == Move::minor_major ? 2 : 1;
-    cornered = mv == Move::corner;
-    i = 1;
-  }
-  // Branch-free in the move: a single-crossing move leaves `p` a second time (harmless: it
-  // is known, or carries this beam's mark, by then).
-  for (; i < tb.count; ++i) {
-    const auto mv = static_cast<int>(moves[i]);
-    const std::ptrdiff_t two = mv == static_cast<int>(Move::minor_major);
-    leave(p, j);
-    leave(p + (on & -two), j + 1);
-    p += step[mv];
-    j += static_cast<std::size_t>(1 + two);
-    if (mv == static_cast<int>(Move::corner)) [[unlikely]]
-      cornered = true;
-  }
-  switch (tb.end) {
-    case ScanTrace::End::side:  // the cell hit
-      if (!tb.hit_outside) m.occupy(p);
-      break;
-    case ScanTrace::End::corner:  // the corner crossing leaves the last cell
-      if (tb.count > 0 || tb.free_origin) leave(p, j);
-      break;
-    case ScanTrace::End::range:  // the last cell, if it was entered before the end point
-      if (tb.t_last < t.R - t.tol) leave(p, j);
-      break;
-    default:
-      break;
-  }
-}
-
-/// Whether `trace` was recorded for `scan` on the lattice of `belief` (bitwise).
-bool trace_fits(const ScanTrace* trace, const OccupancyGrid& belief, const Scan& scan,
-                std::size_t n) {
-  if (!trace || !trace->valid) return false;
-  const Pose2 a = trace->pose, b = scan.pose;
-  const double ra = trace->resolution, rb = belief.resolution();
-  const Point2 oa = trace->origin, ob = belief.origin();
-  return std::memcmp(&a, &b, sizeof(Pose2)) == 0 && std::memcmp(&ra, &rb, sizeof(double)) == 0 &&
-         std::memcmp(&oa, &ob, sizeof(Point2)) == 0 && trace->width == belief.width() &&
-         trace->height == belief.height() && trace->angles.size() == scan.angles.size() &&
-         trace->beams.size() > n && trace->moves.size() >= (n + 1) * trace->stride &&
-         std::memcmp(trace->angles.data(), scan.angles.data(), n * sizeof(float)) == 0;
-}
-
 }  // namespace
 
 std::size_t integrate(OccupancyGrid& belief, const Scan& scan, std::vector<CellIndex>* newly_free) {
-  return integrate(belief, scan, newly_free, nullptr);
-}
-
-std::size_t integrate(OccupancyGrid& belief, const Scan& scan, std::vector<CellIndex>* newly_free,
-                      const ScanTrace* trace) {
   const double res = belief.resolution();
   if (!(res > 0.0) || belief.width() <= 0 || belief.height() <= 0) return 0;
   const Pose2 pose = scan.pose;
@@ -442,21 +334,10 @@ std::size_t integrate(OccupancyGrid& belief, const Scan& scan, std::vector<CellI
     extent = t.done ? 0.0 : detail::inner_extent(go, r, belief.width(), belief.height());
     return t;
   };
-  const bool fused = trace_fits(trace, belief, scan, n);
   for (std::size_t i = 0; i < n; i += 2) {
     double ea = 0.0, eb = 0.0;
     Trace a = make(i, ea);
     Trace b = i + 1 < n ? make(i + 1, eb) : Trace(detail::Ray{}, 0.0, End::none);
-    if (fused) {
-      const ScanTrace::Beam& ta = trace->beams[i];
-      const ScanTrace::Beam& tb = trace->beams[i + 1];  // a dummy beam's record: unused
-      if (replayable(ta, a) && replayable(tb, b)) {
-        replay(m, a, ta, trace->moves.data() + i * trace->stride, 0);
-        replay(m, b, tb, trace->moves.data() + (i + 1) * trace->stride, 1);
-        m.close_pair();
-        continue;
-      }
-    }
     trace_two(m, a, b, ea, eb);
   }
   // Cells freed by a pair and occupied by a later one were counted twice.

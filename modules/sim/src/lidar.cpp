@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "ray.hpp"
 
@@ -70,111 +69,40 @@ bool settle(const Blocker& B, const Ray& r, double R, Cast& out) {
   return false;
 }
 
-/// The recording of one beam for `ScanTrace` (the fused path): its moves from cell to cell
-/// (`ScanTrace::Move`), how it ended and its last two crossings. `Off` records nothing (the
-/// plain sensor: the same code, compiled without it).
-struct Trail {
-  // Moves are an enum, not a character type: storing one does not alias the rest of the state.
-  ScanTrace::Move* begin = nullptr;
-  ScanTrace::Move* out = nullptr;  ///< the next slot
-  ScanTrace::Beam* beam = nullptr;
-  bool xmajor = true;  ///< as `detail::Run`: the x lines are the major ones
-  double t_in = 0.0;   ///< the last crossing taken
-  void move(ScanTrace::Move m) { *out++ = m; }
-  void end(ScanTrace::End e, double t_last, double t_next) {
-    beam->end = e;
-    beam->count = static_cast<std::uint32_t>(out - begin);
-    beam->t_last = t_last;
-    beam->t_next = t_next;
-  }
-};
-struct Off {};
-
-template <bool rec>
-using TrailOf = std::conditional_t<rec, Trail, Off>;
-
-double low(detail::Run::Value v) {
-#if defined(__SSE2__)
-  return _mm_cvtsd_f64(v);
-#else
-  return v;
-#endif
-}
-
 /// One crossing of a beam; true (with `out`) when it is done.
-template <bool rec, class Block>
-[[gnu::always_inline]] inline bool advance(const Block& b, detail::Dda& d, double R, Cast& out,
-                                           TrailOf<rec>& tr) {
+template <class Block>
+[[gnu::always_inline]] inline bool advance(const Block& b, detail::Dda& d, double R, Cast& out) {
   const double t = d.next();
   if (t >= R) {
     out = {R, false};
-    if constexpr (rec) tr.end(ScanTrace::End::range, tr.t_in, t);
     return true;
   }
-  const bool corner = d.at_corner();
-  [[maybe_unused]] ScanTrace::Move m = ScanTrace::Move::corner;
-  if (corner) [[unlikely]] {
+  if (d.at_corner()) [[unlikely]] {
     // Exact corner crossing: the two side cells are touched at one point only.
     if (b(d.ix + d.sx, d.iy) && b(d.ix, d.iy + d.sy)) {
       out = {t, true};
-      if constexpr (rec) tr.end(ScanTrace::End::corner, t, t);
       return true;
     }
     d.step_corner();
   } else {
-    if constexpr (rec)
-      m = (d.tmx() < d.tmy()) == tr.xmajor ? ScanTrace::Move::major : ScanTrace::Move::minor;
     d.step();
   }
   if (b(d.ix, d.iy)) {
     out = {t, true};
-    if constexpr (rec) {
-      if (corner) {
-        tr.end(ScanTrace::End::corner, t, t);
-      } else {
-        // Only the cell hit can lie outside (outside blocks): no move into it is recorded.
-        const bool in = static_cast<unsigned>(d.ix) < static_cast<unsigned>(b.w) &&
-                        static_cast<unsigned>(d.iy) < static_cast<unsigned>(b.h);
-        if (in) tr.move(m);
-        tr.beam->hit_outside = !in;
-        tr.end(ScanTrace::End::side, t, d.next());
-      }
-    }
     return true;
-  }
-  if constexpr (rec) {
-    tr.move(m);
-    tr.t_in = t;
   }
   return false;
 }
 
 /// One exact crossing of a beam in its bounds-free phase, as `advance` takes it (the range
 /// was tested by the caller).
-template <bool rec>
-[[gnu::always_inline]] inline int exact_step(detail::Run& u, const Cell*& p, Cast& out,
-                                             TrailOf<rec>& tr) {
+[[gnu::always_inline]] inline int exact_step(detail::Run& u, const Cell*& p, Cast& out) {
   const Cell* from = p;
-  [[maybe_unused]] const bool by_major = u.major() < u.minor();
   bool corner = false;
   const double t = u.exact(p, corner);
   if ((corner && from[u.oj] != Cell::free && from[u.on] != Cell::free) || *p != Cell::free) {
     out = {t, true};
-    if constexpr (rec) {
-      if (corner) {
-        tr.end(ScanTrace::End::corner, t, t);
-      } else {
-        tr.move(by_major ? ScanTrace::Move::major : ScanTrace::Move::minor);
-        tr.end(ScanTrace::End::side, t, std::min(u.major(), u.minor()));
-      }
-    }
     return 1;
-  }
-  if constexpr (rec) {
-    tr.move(corner     ? ScanTrace::Move::corner
-            : by_major ? ScanTrace::Move::major
-                       : ScanTrace::Move::minor);
-    tr.t_in = t;
   }
   return 0;
 }
@@ -191,17 +119,15 @@ struct Fast {
 
 /// One iteration of a beam in its bounds-free phase: 0 = it goes on, 1 = it is done (`out`
 /// set), 2 = it leaves the phase.
-template <bool rec>
-[[gnu::always_inline]] inline int fast_step(Fast& f, Cast& out, TrailOf<rec>& tr) {
+[[gnu::always_inline]] inline int fast_step(Fast& f, Cast& out) {
   if (!(f.u.major() < f.lim)) [[unlikely]] {
     if (!f.whole) return 2;
     // The last crossings before the range.
     if (!(std::min(f.u.major(), f.u.minor()) < f.lim)) {
       out = {f.lim, false};
-      if constexpr (rec) tr.end(ScanTrace::End::range, tr.t_in, std::min(f.u.major(), f.u.minor()));
       return 1;
     }
-    return exact_step<rec>(f.u, f.p, out, tr);
+    return exact_step(f.u, f.p, out);
   }
   detail::Run::Value tn1;
   std::ptrdiff_t minor;
@@ -210,82 +136,44 @@ template <bool rec>
     const Cell* q = f.p + f.minor_off[minor];
     if (*q != Cell::free) {
       out = {f.u.minor(), true};
-      if constexpr (rec) {
-        tr.move(ScanTrace::Move::minor);
-        tr.end(ScanTrace::End::side, f.u.minor(), std::min(f.u.major(), low(tn1)));
-      }
       return 1;
     }
     f.p = q + f.u.oj;
-    // `minor` is the move's code: 0 = the major crossing alone, 1 = a minor one before it.
-    if constexpr (rec) *tr.out++ = static_cast<ScanTrace::Move>(minor);
     if (*f.p != Cell::free) {
       out = {f.u.major(), true};
-      if constexpr (rec)
-        tr.end(ScanTrace::End::side, f.u.major(), std::min(f.u.major() + low(f.u.dj), low(tn1)));
       return 1;
     }
-    if constexpr (rec) tr.t_in = f.u.major();
     f.u.commit(tn1);
     return 0;
   }
-  return exact_step<rec>(f.u, f.p, out, tr);  // two crossings within 2 tie_eps
+  return exact_step(f.u, f.p, out);  // two crossings within 2 tie_eps
 }
 
 /// A beam after its bounds-free phase (state `s` of `fast_step`): the rest with bounds tests.
 /// Takes its state by value, so that the caller's stays in registers.
-template <bool rec>
 [[gnu::noinline]] void finish_beam(const Blocker& B, detail::Dda d, Fast f, double R, int s,
-                                   Cast& out, TrailOf<rec> tr) {
-  while (s == 0) s = fast_step<rec>(f, out, tr);
+                                   Cast& out) {
+  while (s == 0) s = fast_step(f, out);
   if (s == 1) return;
   f.u.store(d);
   detail::RowMajor(B.w).cell(f.p - B.cells, d.ix, d.iy);
-  while (!advance<rec>(B, d, R, out, tr)) {
+  while (!advance(B, d, R, out)) {
   }
-}
-
-/// Starts the recording of a beam: its origin cell (inside the grid: `Lidar::scan_into`
-/// records only then) and its pointer offsets, or how `settle` ended it.
-void begin_trail(Trail& tr, const Blocker& B, const Ray& r, bool settled) {
-  ScanTrace::Beam& b = *tr.beam;
-  b = ScanTrace::Beam{};
-  tr.out = tr.begin;
-  tr.t_in = 0.0;
-  if (settled && (!r.valid || r.along_x || r.along_y)) {
-    b.end = ScanTrace::End::blind;
-    return;
-  }
-  b.origin =
-      static_cast<std::uint32_t>(static_cast<std::size_t>(r.iy) * static_cast<std::size_t>(B.w) +
-                                 static_cast<std::size_t>(r.ix));
-  tr.xmajor = r.ddx <= r.ddy;  // as `detail::Run`
-  const std::int32_t ox = r.sx, oy = r.sy * B.w;
-  b.major_offset = tr.xmajor ? ox : oy;
-  b.minor_offset = tr.xmajor ? oy : ox;
-  b.free_origin = std::min(r.tmx, r.tmy) > detail::tie_eps;
-  // Settled otherwise: the origin cell blocks (a hit at 0; the first crossing leaves it).
-  if (settled) tr.end(ScanTrace::End::side, 0.0, std::min(r.tmx, r.tmy));
 }
 
 /// Amanatides-Woo traversal of two beams up to R cells, `e0` / `e1` the extents of their
 /// bounds-free phases (`detail::inner_extent`). Each beam is a chain of dependent steps;
 /// stepping two (neighbouring, so of similar length) in turn lets the chains overlap in the
 /// core. The first crossing and the phase past the extent test bounds (the origin cell may
-/// block, or be outside). With `rec`, `t0` / `t1` record the beams.
-template <bool rec>
+/// block, or be outside).
 void cast_two(const Blocker& B, const Ray& r0, const Ray& r1, double R, double e0, double e1,
-              Cast& c0, Cast& c1, TrailOf<rec> t0, TrailOf<rec> t1) {
+              Cast& c0, Cast& c1) {
   bool done0 = settle(B, r0, R, c0), done1 = settle(B, r1, R, c1);
-  if constexpr (rec) {
-    begin_trail(t0, B, r0, done0);
-    begin_trail(t1, B, r1, done1);
-  }
   detail::Dda d0(r0), d1(r1);
   // No step bound is needed: the crossings grow by >= ~1 cell every two steps, so a beam
   // ends at R, or at the border (outside blocks; an origin outside is settled above).
-  if (!done0) done0 = advance<rec>(B, d0, R, c0, t0);
-  if (!done1) done1 = advance<rec>(B, d1, R, c1, t1);
+  if (!done0) done0 = advance(B, d0, R, c0);
+  if (!done1) done1 = advance(B, d1, R, c1);
   const std::ptrdiff_t w = B.w;
   // Not done: the current cell is free, so inside the grid.
   Fast f0{detail::Run(d0, w), done0 ? B.cells : B.cells + d0.iy * w + d0.ix, std::min(R, e0),
@@ -298,13 +186,13 @@ void cast_two(const Blocker& B, const Ray& r0, const Ray& r1, double R, double e
   int s0 = done0 ? 1 : 0, s1 = done1 ? 1 : 0;
   Cast o0 = c0, o1 = c1;
   while (s0 == 0 && s1 == 0) {
-    s0 = fast_step<rec>(f0, o0, t0);
-    s1 = fast_step<rec>(f1, o1, t1);
+    s0 = fast_step(f0, o0);
+    s1 = fast_step(f1, o1);
   }
   c0 = o0;
   c1 = o1;
-  if (s0 != 1) finish_beam<rec>(B, d0, f0, R, s0, c0, t0);
-  if (s1 != 1) finish_beam<rec>(B, d1, f1, R, s1, c1, t1);
+  if (s0 != 1) finish_beam(B, d0, f0, R, s0, c0);
+  if (s1 != 1) finish_beam(B, d1, f1, R, s1, c1);
 }
 
 /// First intersection (metres) of the ray o + t d, t >= 0, with a disc; 0 when o is inside.
@@ -374,12 +262,6 @@ Scan Lidar::scan(const OccupancyGrid& truth, Pose2 pose, std::span<const Dynamic
 void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
                       std::span<const DynamicObstacle> obstacles, std::mt19937_64& rng,
                       Scan& out) const {
-  scan_into(truth, pose, obstacles, rng, out, nullptr);
-}
-
-void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
-                      std::span<const DynamicObstacle> obstacles, std::mt19937_64& rng, Scan& out,
-                      ScanTrace* trace) const {
   const std::size_t n = angles_.size();
   out.pose = pose;
   out.angles.assign(angles_.begin(), angles_.end());
@@ -426,61 +308,23 @@ void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
     out.ranges[i] = static_cast<float>(r);
     out.hit[i] = hit ? 1 : 0;
   };
-  const detail::GridOrigin go = pose_ok ? detail::grid_origin(truth, o) : detail::GridOrigin{};
-  // The trace: noise-free (a noisy range ends elsewhere than the traversal), from a cell of
-  // the grid, with flat indices that fit 32 bits.
-  const bool record =
-      trace && pose_ok && p_.noise_std == 0.0 && go.valid && go.fu >= 0.0 && go.fv >= 0.0 &&
-      go.fu < B.w && go.fv < B.h &&
-      static_cast<std::uint64_t>(B.w) * static_cast<std::uint64_t>(B.h) < ~std::uint32_t{0};
-  if (trace) {
-    trace->valid = false;
-    if (record) {
-      trace->pose = pose;
-      trace->resolution = res;
-      trace->origin = truth.origin();
-      trace->width = B.w;
-      trace->height = B.h;
-      trace->angles.assign(angles_.begin(), angles_.end());
-      // A beam crosses fewer than R (|dx| + |dy|) + 2 <= 1.5 R + 2 lines before its range,
-      // and fewer than w + h + 2 before it leaves the grid (where it stops): its moves fit.
-      trace->stride =
-          static_cast<std::size_t>(std::min(1.5 * R, static_cast<double>(B.w + B.h))) + 8;
-      trace->beams.resize(n + 1);  // the last one: the repeated beam of an odd count
-      if (trace->moves.size() < (n + 1) * trace->stride)
-        trace->moves.resize((n + 1) * trace->stride);
-    }
-  }
-  auto cast_all = [&]<bool rec>() {
+  if (!pose_ok) {
+    // Without a pose there is nothing to see: a blinded sensor, never a fake free view.
+    std::fill(out.ranges.begin(), out.ranges.end(), 0.0f);
+    std::fill(out.hit.begin(), out.hit.end(), std::uint8_t{1});
+  } else {
+    const detail::GridOrigin go = detail::grid_origin(truth, o);
     for (std::size_t i = 0; i < n; i += 2) {
       const std::size_t j = std::min(i + 1, n - 1);  // an odd count repeats the last beam
       const detail::Dir e0 = detail::rotate({unit_x_[i], unit_y_[i]}, c, s);
       const detail::Dir e1 = detail::rotate({unit_x_[j], unit_y_[j]}, c, s);
       const Ray r0 = detail::setup_ray(go, e0), r1 = detail::setup_ray(go, e1);
       Cast c0{R, false}, c1{R, false};
-      TrailOf<rec> t0, t1;
-      if constexpr (rec) {
-        const std::size_t k = j == i ? n : j;
-        t0.begin = trace->moves.data() + i * trace->stride;
-        t1.begin = trace->moves.data() + k * trace->stride;
-        t0.beam = &trace->beams[i];
-        t1.beam = &trace->beams[k];
-      }
-      cast_two<rec>(B, r0, r1, R, detail::inner_extent(go, r0, B.w, B.h),
-                    detail::inner_extent(go, r1, B.w, B.h), c0, c1, t0, t1);
+      cast_two(B, r0, r1, R, detail::inner_extent(go, r0, B.w, B.h),
+               detail::inner_extent(go, r1, B.w, B.h), c0, c1);
       finish(i, c0);
       finish(j, c1);
     }
-  };
-  if (!pose_ok) {
-    // Without a pose there is nothing to see: a blinded sensor, never a fake free view.
-    std::fill(out.ranges.begin(), out.ranges.end(), 0.0f);
-    std::fill(out.hit.begin(), out.hit.end(), std::uint8_t{1});
-  } else if (record) {
-    cast_all.template operator()<true>();
-    trace->valid = true;
-  } else {
-    cast_all.template operator()<false>();
   }
 
   if (p_.noise_std > 0.0) {

@@ -349,30 +349,20 @@ bool same_scan(const Scan& a, const Scan& b, std::string& where) {
   return true;
 }
 
-/// Runs the library and the reference over `poses` into copies of `belief0`, comparing every
-/// scan, change count, `newly_free` list and the beliefs; returns the poses checked. The
-/// library runs twice: traced separately, and fused (the sensor's `ScanTrace` reused by the
-/// belief update); the fused run's scans must equal the plain ones bit for bit.
+/// Runs the library and the reference over `poses` into two copies of `belief0`, comparing
+/// every scan, change count, `newly_free` list and the beliefs; returns the poses checked.
 std::size_t compare(const OccupancyGrid& truth, const OccupancyGrid& belief0,
                     const std::vector<Pose2>& poses, const LidarParams& p,
                     const std::vector<DynamicObstacle>& obs = {}) {
   const Lidar lidar(p);
-  std::mt19937_64 rng(3), rng_fused(3);
-  OccupancyGrid mine = belief0, theirs = belief0, fused = belief0;
-  Scan s, sf;
-  ScanTrace trace;
-  std::vector<CellIndex> f1, f2, f3;
+  std::mt19937_64 rng(3);
+  OccupancyGrid mine = belief0, theirs = belief0;
+  Scan s;
+  std::vector<CellIndex> f1, f2;
   std::size_t checked = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     lidar.scan_into(truth, poses[k], obs, rng, s);
-    lidar.scan_into(truth, poses[k], obs, rng_fused, sf, &trace);
     INFO("pose " << k << " (" << poses[k].x << ", " << poses[k].y << ", " << poses[k].theta << ")");
-    {
-      std::string where;
-      const bool same = same_scan(s, sf, where);
-      INFO("traced scan: " << where);
-      REQUIRE(same);
-    }
     if (p.noise_std == 0.0) {
       std::string where;
       const bool same = same_scan(s, ref::scan(truth, poses[k], obs, p), where);
@@ -381,15 +371,10 @@ std::size_t compare(const OccupancyGrid& truth, const OccupancyGrid& belief0,
     }
     f1.assign(3, CellIndex{-1, -1});  // integrate appends
     f2 = f1;
-    f3 = f1;
     const std::size_t c1 = integrate(mine, s, &f1), c2 = ref::integrate(theirs, s, &f2);
-    const std::size_t c3 = integrate(fused, sf, &f3, &trace);
     REQUIRE(c1 == c2);
     REQUIRE(f1 == f2);
     REQUIRE(mine.cells() == theirs.cells());
-    REQUIRE(c3 == c2);
-    REQUIRE(f3 == f2);
-    REQUIRE(fused.cells() == theirs.cells());
     ++checked;
   }
   return checked;
@@ -514,74 +499,4 @@ TEST_CASE("the reference match holds for fresh beliefs seen from lattice points"
       ++n;
     }
   CHECK(n == 60);
-}
-
-TEST_CASE("the fused update reads the sensor's trace, and only a trace of its own scan",
-          "[sim][lidar][integrate]") {
-  const Map& m = dungeon(1);
-  const Lidar lidar;
-  std::mt19937_64 rng(1);
-  Scan s;
-  ScanTrace trace;
-  const Pose2 pose = m.poses[10];
-  lidar.scan_into(m.truth, pose, {}, rng, s, &trace);
-  REQUIRE(trace.valid);
-  // Every beam of a noise-free scan from inside the map is recorded.
-  for (std::size_t i = 0; i < s.ranges.size(); ++i)
-    REQUIRE(trace.beams[i].end != ScanTrace::End::untraced);
-  const OccupancyGrid fresh = unknown_like(m.truth);
-  OccupancyGrid plain = fresh;
-  const std::size_t c0 = integrate(plain, s, nullptr);
-
-  SECTION("a tampered trace shows in the belief: the recorded moves are what is used") {
-    ScanTrace bad = trace;
-    std::size_t tampered = 0;
-    for (std::size_t i = 0; i < s.ranges.size(); ++i)
-      if (bad.beams[i].end == ScanTrace::End::side && bad.beams[i].count > 3) {
-        // Minor moves turned into major ones: the beam would end in another cell.
-        for (std::size_t k = 0; k < bad.beams[i].count; ++k)
-          bad.moves[i * bad.stride + k] = ScanTrace::Move::major;
-        ++tampered;
-      }
-    REQUIRE(tampered > 100);
-    OccupancyGrid b = fresh;
-    integrate(b, s, nullptr, &bad);
-    CHECK(b.cells() != plain.cells());
-  }
-  SECTION("a trace of another pose, lattice or angle table is ignored") {
-    Scan other = s;
-    other.pose.x += 1e-9;
-    OccupancyGrid b = fresh;
-    ScanTrace bad = trace;
-    bad.moves.assign(bad.moves.size(),
-                     ScanTrace::Move::major);  // would mark the wrong cells if it were used
-    std::vector<CellIndex> f;
-    integrate(b, other, &f, &bad);
-    OccupancyGrid r = fresh;
-    std::vector<CellIndex> fr;
-    integrate(r, other, &fr);
-    CHECK(b.cells() == r.cells());
-    CHECK(f == fr);
-
-    OccupancyGrid shifted(fresh.width(), fresh.height(), fresh.resolution(),
-                          {fresh.origin().x + 0.1, fresh.origin().y}, Cell::unknown);
-    OccupancyGrid shifted_ref = shifted;
-    const std::size_t cs = integrate(shifted, s, nullptr, &bad);
-    CHECK(cs == integrate(shifted_ref, s, nullptr));
-    CHECK(shifted.cells() == shifted_ref.cells());
-
-    Scan turned = s;
-    turned.angles[5] = std::nextafter(turned.angles[5], 10.0f);
-    OccupancyGrid t1 = fresh, t2 = fresh;
-    CHECK(integrate(t1, turned, nullptr, &bad) == integrate(t2, turned, nullptr));
-    CHECK(t1.cells() == t2.cells());
-  }
-  SECTION("no trace with range noise or from off the map") {
-    const Lidar noisy(LidarParams{16.0, 0.5, 0.02});
-    noisy.scan_into(m.truth, pose, {}, rng, s, &trace);
-    CHECK_FALSE(trace.valid);
-    lidar.scan_into(m.truth, Pose2{-3.0, 2.0, 0.0}, {}, rng, s, &trace);
-    CHECK_FALSE(trace.valid);
-  }
-  CHECK(c0 > 0);
 }

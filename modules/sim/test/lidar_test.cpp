@@ -310,3 +310,19 @@ TEST_CASE("scan_into reuses the caller's scan", "[sim][lidar]") {
   CHECK(fresh.ranges == reused.ranges);
   CHECK(fresh.hit == reused.hit);
 }
+
+TEST_CASE("laser_ranges: the range where a beam hit, +inf where it did not", "[sim][lidar]") {
+  Scan s;
+  s.ranges = {1.5f, 16.0f, 0.0f, 3.25f};
+  s.hit = {1, 0, 1, 0};
+  std::vector<float> out = {7.0f};  // overwritten and resized
+  laser_ranges(s, out);
+  REQUIRE(out.size() == 4);
+  CHECK(out[0] == 1.5f);
+  CHECK(std::isinf(out[1]));
+  CHECK(out[1] > 0.0f);
+  CHECK(out[2] == 0.0f);
+  CHECK(std::isinf(out[3]));
+  CHECK(laser_ranges(s) == out);
+  CHECK(laser_ranges(Scan{}).empty());
+}

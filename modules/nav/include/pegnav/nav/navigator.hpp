@@ -22,10 +22,6 @@
 
 namespace pegnav {
 
-PEGNAV_ABI_NAMESPACE_BEGIN
-struct ScanTrace;  // pegnav/sim/lidar.hpp
-PEGNAV_ABI_NAMESPACE_END
-
 /// A laser scan in the shape of sensor_msgs/LaserScan. Beam i points at
 /// `angle_min + i * angle_increment` from the robot's heading. A range that is inf, NaN or
 /// above `range_max` means "no return" (free space up to `range_max`, as in ROS); a range below
@@ -64,11 +60,6 @@ struct Observation {
   /// The robot hit something since the last step (a bumper): it stopped, and the navigator
   /// decides again.
   bool bumped = false;
-  /// The simulator's fast path: how its sensor traversed the grid for `scan` (a `ScanTrace`
-  /// of pegnav/sim/lidar.hpp). The belief update reuses it instead of tracing the beams again
-  /// where that provably gives the same belief, and ignores it otherwise. A real robot
-  /// leaves it null.
-  const ScanTrace* trace = nullptr;
 };
 
 enum class NavigationState { driving, reached, failed };

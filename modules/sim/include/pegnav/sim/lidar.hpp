@@ -40,51 +40,6 @@ struct Scan {
   std::vector<std::uint8_t> dynamic;
 };
 
-/// What the sensor's traversal of a scan saw of the grid's lattice, for `integrate` to reuse
-/// instead of tracing every beam a second time: the fused path of the simulated episodes
-/// (docs/sim.md, "The fused sensor and belief update"). A hint, never trusted: `integrate`
-/// uses it only for a scan with the same pose and angles on a belief of the same lattice, and
-/// only for the beam pairs whose result it can prove equal to its own traversal's; it
-/// re-traces the others. Filled by `Lidar::scan_into`; reuse one object between scans.
-struct ScanTrace {
-  /// How a traced beam ended (what the belief update needs to decide the end cell).
-  enum class End : std::uint8_t {
-    untraced,  ///< not recorded: `integrate` traces the beam itself
-    blind,     ///< an invalid ray or a beam along a grid line: it marks nothing
-    range,     ///< reached the range; `t_next` is the first crossing not taken
-    side,      ///< hit the cell the moves end in, entered across a side; `t_next` leaves it
-    corner,    ///< hit at a corner crossing, out of the cell the moves end in
-  };
-  /// One step of a beam from cell to cell, along the axis whose lines it crosses more often
-  /// (the major one) or the other (minor).
-  enum class Move : std::uint8_t {
-    major,        ///< one crossing, into the next cell along the major axis
-    minor_major,  ///< two crossings: along the minor axis, then the major one
-    minor,        ///< one crossing along the minor axis
-    corner,       ///< one corner crossing, into the diagonal cell
-  };
-  struct Beam {
-    std::uint32_t origin = 0;                         ///< the sensor's cell (flat index)
-    std::uint32_t count = 0;                          ///< moves recorded (from `moves[i * stride]`)
-    std::int32_t major_offset = 0, minor_offset = 0;  ///< flat-index steps of the two axes
-    End end = End::untraced;
-    bool free_origin = false;  ///< the first crossing is farther than the tie tolerance
-    bool hit_outside = false;  ///< `side`: the cell hit is off the grid (no move into it)
-    double t_last = 0.0;       ///< the last crossing taken (cells; 0 when none)
-    double t_next = 0.0;       ///< the crossing after it
-  };
-
-  bool valid = false;
-  Pose2 pose{};
-  double resolution = 0.0;
-  Point2 origin{};
-  int width = 0, height = 0;
-  std::vector<float> angles;
-  std::vector<Beam> beams;
-  std::size_t stride = 0;   ///< slots per beam in `moves`
-  std::vector<Move> moves;  ///< in traversal order, beam by beam
-};
-
 class Lidar {
  public:
   /// Throws std::invalid_argument when `validate(p)` fails; use `create` for an error value.
@@ -99,10 +54,6 @@ class Lidar {
   /// Same as `scan`, reusing `out`'s storage (no allocation once `out` has held one scan).
   void scan_into(const OccupancyGrid& truth, Pose2 pose, std::span<const DynamicObstacle> obstacles,
                  std::mt19937_64& rng, Scan& out) const;
-  /// Same as `scan_into`, recording in `trace` the cells each beam crossed (same `out`, bit for
-  /// bit). Nothing is recorded (`trace->valid` false) with range noise, or a pose off the grid.
-  void scan_into(const OccupancyGrid& truth, Pose2 pose, std::span<const DynamicObstacle> obstacles,
-                 std::mt19937_64& rng, Scan& out, ScanTrace* trace) const;
 
   const LidarParams& params() const noexcept { return p_; }
   std::size_t beam_count() const noexcept { return angles_.size(); }
@@ -126,10 +77,6 @@ class Lidar {
 /// the disc. Works for any belief geometry (the traversal runs on the belief's own lattice).
 std::size_t integrate(OccupancyGrid& belief, const Scan& scan,
                       std::vector<CellIndex>* newly_free = nullptr);
-/// Same result as `integrate(belief, scan, newly_free)`, bit for bit, reusing the sensor's
-/// `trace` of `scan` where it applies (same pose, angles and lattice; see `ScanTrace`).
-std::size_t integrate(OccupancyGrid& belief, const Scan& scan, std::vector<CellIndex>* newly_free,
-                      const ScanTrace* trace);
 
 /// The ranges of `scan` shaped as a sensor_msgs/LaserScan's: the range where a beam hit
 /// something, +inf where it did not. Writes into `out` (resized to the beam count).
