@@ -687,7 +687,8 @@ PYBIND11_MODULE(_pegnav, m) {
   py::class_<PyLidar>(sim, "Lidar", "The simulator's 2-D LiDAR (exact ray casting).")
       .def(py::init([](double range, double resolution_deg, double noise, std::int64_t seed) {
              auto l = unwrap(Lidar::create(LidarParams{range, resolution_deg, noise}));
-             return PyLidar{std::move(l), std::mt19937_64(static_cast<std::uint64_t>(seed)), {}};
+             return PyLidar{std::move(l), std::mt19937_64(static_cast<std::uint64_t>(seed)), {},
+                            {}};
            }),
            "range"_a = 16.0, "resolution_deg"_a = 0.5, "noise"_a = 0.0, "seed"_a = 0)
       .def("scan",
