@@ -352,6 +352,7 @@ struct PyLidar {
   Lidar lidar;
   std::mt19937_64 rng;
   Scan scan;
+  std::vector<float> ranges;  // the scan's ranges in LaserScan shape
 };
 
 }  // namespace
@@ -728,17 +729,17 @@ PYBIND11_MODULE(_pegnav, m) {
   py::class_<PyLidar>(sim, "Lidar", "The simulator's 2-D LiDAR (exact ray casting).")
       .def(py::init([](double range, double resolution_deg, double noise, std::int64_t seed) {
              auto l = unwrap(Lidar::create(LidarParams{range, resolution_deg, noise}));
-             return PyLidar{std::move(l), std::mt19937_64(static_cast<std::uint64_t>(seed)), {}};
+             return PyLidar{std::move(l), std::mt19937_64(static_cast<std::uint64_t>(seed)), {},
+                            {}};
            }),
            "range"_a = 16.0, "resolution_deg"_a = 0.5, "noise"_a = 0.0, "seed"_a = 0)
       .def("scan",
            [](PyLidar& l, const World& w, py::object pose) {
              const Pose2 p = pose_of(pose, "pose");
              l.lidar.scan_into(w.s.ground_truth, p, {}, l.rng, l.scan);
-             py::array_t<float> out(static_cast<py::ssize_t>(l.scan.ranges.size()));
-             for (std::size_t i = 0; i < l.scan.ranges.size(); ++i)
-               out.mutable_data()[i] = l.scan.hit[i] ? l.scan.ranges[i]
-                                                     : std::numeric_limits<float>::infinity();
+             laser_ranges(l.scan, l.ranges);
+             py::array_t<float> out(static_cast<py::ssize_t>(l.ranges.size()));
+             std::copy(l.ranges.begin(), l.ranges.end(), out.mutable_data());
              return out;
            },
            "world"_a, "pose"_a, "Ranges (float32; inf: no return) at pose (x, y, theta).")

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <random>
 #include <utility>
 
@@ -80,9 +79,7 @@ class SimulatedEpisode {
 
 LaserScan SimulatedEpisode::sense() {
   lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_);
-  ranges_.resize(scan_.ranges.size());
-  for (std::size_t i = 0; i < ranges_.size(); ++i)
-    ranges_[i] = scan_.hit[i] ? scan_.ranges[i] : std::numeric_limits<float>::infinity();
+  laser_ranges(scan_, ranges_);
   LaserScan s;
   s.ranges = ranges_;
   s.angle_min = -M_PI;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -342,6 +343,19 @@ void Lidar::scan_into(const OccupancyGrid& truth, Pose2 pose,
       }
     }
   }
+}
+
+void laser_ranges(const Scan& scan, std::vector<float>& out) {
+  const std::size_t n = std::min(scan.ranges.size(), scan.hit.size());
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = scan.hit[i] ? scan.ranges[i] : std::numeric_limits<float>::infinity();
+}
+
+std::vector<float> laser_ranges(const Scan& scan) {
+  std::vector<float> out;
+  laser_ranges(scan, out);
+  return out;
 }
 
 PEGNAV_ABI_NAMESPACE_END

@@ -78,6 +78,11 @@ class Lidar {
 std::size_t integrate(OccupancyGrid& belief, const Scan& scan,
                       std::vector<CellIndex>* newly_free = nullptr);
 
+/// The ranges of `scan` shaped as a sensor_msgs/LaserScan's: the range where a beam hit
+/// something, +inf where it did not. Writes into `out` (resized to the beam count).
+void laser_ranges(const Scan& scan, std::vector<float>& out);
+std::vector<float> laser_ranges(const Scan& scan);
+
 /// A square window of `half_size` metres around `center`, cut from `belief` (cells outside the
 /// belief are occupied), for local planning and frontier detection.
 ///
