@@ -32,12 +32,23 @@ pegnav_add_fuzzer(fuzz_navigator_config DEPS pegnav::config)
 # with clang 14 in C++20 mode (docs/reliability.md, Fuzzing), so the fuzz preset builds no
 # LibTorch at all.
 pegnav_add_fuzzer(fuzz_replay DEPS pegnav_fuzz_replay)
+pegnav_add_fuzzer(fuzz_episodes_csv DEPS pegnav::nav)
+# The C API's step inputs: the navigator it creates loads these plugins at run time.
+pegnav_add_fuzzer(fuzz_c_api_step DEPS pegnav::c)
+# clang links the sanitizer runtimes into executables only: a shared library instrumented with
+# them has undefined references until the fuzzer loads it, so the --no-undefined of pegnav_c
+# and of the plugins (cmake/pegnav_plugin.cmake; their only link option) goes in this build.
+get_property(_plugins GLOBAL PROPERTY PEGNAV_PLUGINS)
+set_property(TARGET pegnav_c ${_plugins} PROPERTY LINK_OPTIONS "")
+add_dependencies(fuzz_c_api_step pegnav_plugin_dungeon_generator pegnav_plugin_path_extended
+                 pegnav_plugin_nearest_to_goal pegnav_plugin_waypoint
+                 pegnav_plugin_roadmap_lazy_astar)
 
 # The seed corpora (scripts/fuzz runs it before the fuzzers).
 add_executable(pegnav_fuzz_seeds make_seeds.cpp)
-target_link_libraries(pegnav_fuzz_seeds PRIVATE pegnav::world pegnav_fuzz_replay)
-# learned/test/graphs.hpp: the policy graphs of the learned policy's tests (torch-free).
-target_include_directories(pegnav_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/policies/learned/test)
+target_link_libraries(pegnav_fuzz_seeds PRIVATE pegnav::world pegnav::nav pegnav_fuzz_replay)
+# tests/support/random_graphs.hpp: the policy graphs of the learned policy's tests (torch-free).
+target_include_directories(pegnav_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 set_target_properties(pegnav_fuzz_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 pegnav_warnings(pegnav_fuzz_seeds)
 list(APPEND PEGNAV_FUZZERS pegnav_fuzz_seeds)
