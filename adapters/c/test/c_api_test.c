@@ -371,6 +371,17 @@ static void bad_reset_step_path(const char* config) {
   CHECK(cmd.state == PEGNAV_DRIVING);
   CHECK(ex.leg == 0 && ex.duration > 0.0 && ex.fail_reason == PEGNAV_FAIL_NONE);
   CHECK(pegnav_navigator_step(nav, &pose, &scan, 0.1, &cmd) == PEGNAV_OK);
+  /* a finite pose 1e233 m away (tests/fuzz/fuzz_c_api_step's input): converting it to a roadmap
+   * bucket was undefined behaviour (UBSan, roadmap/spatial_hash.hpp); now a status and, when
+   * accepted, a finite command */
+  {
+    pegnav_pose far_away = {1.36e233, -1.36e233, 0.0};
+    pegnav_status s = pegnav_navigator_step(nav, &far_away, &scan, 0.2, &cmd);
+    CHECK(s == PEGNAV_OK || s == PEGNAV_INVALID_ARGUMENT);
+    CHECK(s != PEGNAV_OK || (isfinite(cmd.v) && isfinite(cmd.w)));
+    CHECK(pegnav_navigator_reset(nav, &start, &goal, 1, &extent) == PEGNAV_OK);
+    CHECK(pegnav_navigator_step(nav, &pose, &scan, 0.0, &cmd) == PEGNAV_OK);
+  }
 
   /* path */
   EXPECT_FAIL(pegnav_navigator_path(NULL, path, 4, &count), PEGNAV_INVALID_ARGUMENT,

@@ -60,7 +60,16 @@ class SpatialHash {
   }
 
  private:
-  std::int64_t coord(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
+  /// Beyond 2^30 buckets from the origin a coordinate shares the outermost bucket: converting it
+  /// to an integer would be undefined behaviour (a pose 1e233 m away, found by
+  /// tests/fuzz/fuzz_c_api_step).
+  std::int64_t coord(double x) const {
+    constexpr double far = 1 << 30;
+    const double b = std::floor(x / cell_);
+    if (!(b > -far)) return -(std::int64_t{1} << 30);
+    if (!(b < far)) return std::int64_t{1} << 30;
+    return static_cast<std::int64_t>(b);
+  }
   static std::int64_t pack(std::int64_t bx, std::int64_t by) {
     return (bx << 32) ^ (by & 0xffffffffLL);
   }
