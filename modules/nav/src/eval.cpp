@@ -151,6 +151,7 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
       if (o.on_result)
         if (auto w = o.on_result(r); !w) return w;  // the others stop after their episode
     }
+    if (!o.keep_trajectories) r.trajectory = {};  // frees the samples
     results[item] = std::move(r);
     return ok();
   };

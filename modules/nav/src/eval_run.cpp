@@ -146,6 +146,7 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
       if (auto w = write_trajectory_csv(r, trajectory_file(dir, r)); !w) return w;
     return files::append(csv, episodes_csv_row(r));
   };
+  o.keep_trajectories = false;  // written above; the rows below come from the file
   auto results = run_eval(o, registry);
   if (!results) return results;
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -110,6 +111,40 @@ TEST_CASE("eval gives identical tasks to every config and ignores --jobs", "[nav
     CHECK(fs::exists(dir.path / "s" / "summary.json"));
   }
   CHECK(runs[0] == runs[1]);
+}
+
+TEST_CASE("an eval that does not keep trajectories drops each once it was seen",
+          "[nav][eval]") {
+  Dir dir;
+  const auto a = dir.write("greedy.yaml", "navigator:\n  fidelity: waypoint\n"
+                                          "  frontier_policy: {plugin: nearest_to_goal}\n"
+                                          "  graph_extractor: {plugin: path_extended}\n"
+                                          "  motion_controller: {plugin: waypoint}\n");
+  EvalOptions o;
+  o.configs = {a};
+  o.difficulty = "easy";
+  o.episodes = 3;
+  o.jobs = 2;
+  std::vector<std::size_t> seen;
+  std::mutex m;
+  o.on_result = [&](const EpisodeResult& r) -> Result<void> {
+    std::lock_guard lock(m);
+    seen.push_back(r.trajectory.size());
+    return ok();
+  };
+  auto kept = run_eval(o, registry());
+  REQUIRE(kept);
+  for (const auto& r : *kept) CHECK(r.trajectory.size() > 1);
+  o.keep_trajectories = false;
+  seen.clear();
+  auto dropped = run_eval(o, registry());
+  REQUIRE(dropped);
+  REQUIRE(seen.size() == 3);
+  for (std::size_t n : seen) CHECK(n > 1);
+  for (std::size_t i = 0; i < dropped->size(); ++i) {
+    CHECK((*dropped)[i].trajectory.empty());
+    CHECK((*dropped)[i].steps == (*kept)[i].steps);
+  }
 }
 
 TEST_CASE("eval refuses an empty or missing maps folder", "[nav][eval]") {

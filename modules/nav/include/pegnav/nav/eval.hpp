@@ -29,6 +29,9 @@ struct EvalOptions {
   std::vector<EpisodeResult> done;
   /// Called once per episode as it finishes (one call at a time); an error stops the run.
   std::function<Result<void>(const EpisodeResult&)> on_result;
+  /// false: each result's trajectory is dropped once `on_result` has seen it, so a long
+  /// evaluation holds only its rows (`run_eval_in` writes the trajectories as they come).
+  bool keep_trajectories = true;
 };
 
 /// One episode of the task list, shared by every config.
