@@ -16,6 +16,7 @@
 
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/navigator.hpp"
+#include "pegnav/nav/simulated_scan.hpp"
 #include "pegnav/pegnav.h"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/sim/robot.hpp"
@@ -77,14 +78,10 @@ void BM_c_api_step_overhead(benchmark::State& st, const std::string& policy) {
   std::uint64_t episodes = 0, i = 0;
   for (auto _ : st) {
     lidar.scan_into(s.ground_truth, pose, {}, rng, scan);
-    laser_ranges(scan, ranges);
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;
-    obs.scan.ranges = ranges;
-    obs.scan.angle_min = -M_PI;
-    obs.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
-    obs.scan.range_max = n.lidar_range;
+    obs.scan = simulated_laser_scan(scan, n.lidar_range, ranges);
     obs.bumped = bumped;
     const pegnav_step_input input{bumped ? 1 : 0, 0, 0.0, 0.0};
     const pegnav_pose cp{pose.x, pose.y, pose.theta};

@@ -10,6 +10,7 @@
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
 #include "pegnav/nav/navigator.hpp"
+#include "pegnav/nav/simulated_scan.hpp"
 #include "pegnav/roadmap/planning.hpp"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/world/geodesic.hpp"
@@ -186,13 +187,9 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   std::vector<float> ranges;
   auto observe = [&](Pose2 pose, const GridPatch* with) {
     lidar.scan_into(g, pose, {}, rng, scan);
-    laser_ranges(scan, ranges);
     Observation o;
     o.pose = pose;
-    o.scan.ranges = ranges;
-    o.scan.angle_min = -M_PI;
-    o.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
-    o.scan.range_max = 16.0;
+    o.scan = simulated_laser_scan(scan, 16.0, ranges);
     o.prior = with;
     return nav.step(o);
   };

@@ -13,6 +13,7 @@
 
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/navigator.hpp"
+#include "pegnav/nav/simulated_scan.hpp"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/sim/robot.hpp"
 
@@ -129,14 +130,10 @@ pegnav_state sim_world_reference(sim_world* w, uint64_t seed, uint64_t* steps,
   *travelled = 0.0;
   for (double t = 0.0;; ++*steps) {
     const Scan scan = lidar.scan(s.ground_truth, pose, {}, noise);
-    laser_ranges(scan, ranges);
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;
-    obs.scan.ranges = ranges;
-    obs.scan.angle_min = -M_PI;
-    obs.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
-    obs.scan.range_max = w->params.lidar_range;
+    obs.scan = simulated_laser_scan(scan, w->params.lidar_range, ranges);
     obs.bumped = std::exchange(bumped, false);
     auto cmd = nav->step(obs);
     if (!cmd) return PEGNAV_FAILED;

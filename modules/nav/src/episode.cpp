@@ -10,6 +10,7 @@
 
 #include "pegnav/core/random.hpp"
 #include "pegnav/nav/navigator.hpp"
+#include "pegnav/nav/simulated_scan.hpp"
 #include "pegnav/sim/crowd.hpp"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/sim/robot.hpp"
@@ -79,16 +80,7 @@ class SimulatedEpisode {
 
 LaserScan SimulatedEpisode::sense() {
   lidar_.scan_into(scenario_.ground_truth, pose_, crowd_.obstacles(), rng_, scan_);
-  laser_ranges(scan_, ranges_);
-  LaserScan s;
-  s.ranges = ranges_;
-  s.angle_min = -M_PI;
-  s.angle_increment = lidar_.beam_count() ? 2.0 * M_PI / static_cast<double>(lidar_.beam_count())
-                                          : 0.0;
-  s.range_min = 0.0;
-  s.range_max = params_.lidar_range;
-  s.dynamic = scan_.dynamic;
-  return s;
+  return simulated_laser_scan(scan_, params_.lidar_range, ranges_);
 }
 
 EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
@@ -223,6 +215,18 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
 }
 
 }  // namespace
+
+LaserScan simulated_laser_scan(const Scan& scan, double range_max, std::vector<float>& ranges) {
+  laser_ranges(scan, ranges);
+  LaserScan s;
+  s.ranges = ranges;
+  s.angle_min = -M_PI;
+  s.angle_increment = ranges.empty() ? 0.0 : 2.0 * M_PI / static_cast<double>(ranges.size());
+  s.range_min = 0.0;
+  s.range_max = range_max;
+  s.dynamic = scan.dynamic;
+  return s;
+}
 
 double spl(bool success, double shortest, double travelled) {
   if (!success || shortest <= 0.0) return success ? 1.0 : 0.0;

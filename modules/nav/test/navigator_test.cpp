@@ -12,6 +12,7 @@
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/navigator.hpp"
+#include "pegnav/nav/simulated_scan.hpp"
 #include "pegnav/sim/lidar.hpp"
 #include "pegnav/sim/robot.hpp"
 
@@ -57,14 +58,10 @@ Outcome drive(Navigator& nav, const Scenario& s, std::uint64_t seed) {
   Outcome out;
   for (double t = 0.0;; ++out.steps) {
     const Scan scan = lidar.scan(s.ground_truth, pose, {}, noise);
-    laser_ranges(scan, ranges);  // ROS: +inf for "no return"
     Observation obs;
     obs.pose = pose;
     obs.stamp = t;
-    obs.scan.ranges = ranges;
-    obs.scan.angle_min = -M_PI;
-    obs.scan.angle_increment = 2.0 * M_PI / static_cast<double>(ranges.size());
-    obs.scan.range_max = n.lidar_range;
+    obs.scan = simulated_laser_scan(scan, n.lidar_range, ranges);  // ROS: +inf for "no return"
     obs.bumped = std::exchange(bumped, false);
     auto cmd = nav.step(obs);
     REQUIRE(cmd);
