@@ -319,6 +319,7 @@ const char* pegnav_state_string(pegnav_state state) {
     case PEGNAV_DRIVING: return "driving";
     case PEGNAV_REACHED: return "reached";
     case PEGNAV_FAILED: return "failed";
+    case PEGNAV_STATE_RANGE_: break;
   }
   return "unknown state";
 }
@@ -328,6 +329,7 @@ const char* pegnav_status_string(pegnav_status status) {
     case PEGNAV_OK: return "ok";
     case PEGNAV_ERROR: return "error";
     case PEGNAV_INVALID_ARGUMENT: return "invalid argument";
+    case PEGNAV_STATUS_RANGE_: break;
   }
   return "unknown status";
 }

@@ -446,6 +446,10 @@ static int bad_input(const char* config) {
   pegnav_navigator_destroy(NULL);
   CHECK(strcmp(pegnav_state_string(PEGNAV_REACHED), "reached") == 0);
   CHECK(strcmp(pegnav_status_string(PEGNAV_INVALID_ARGUMENT), "invalid argument") == 0);
+  /* Any int a C caller passes is read (the enums are int-sized), and one that is not a value
+   * is named as such: no undefined behaviour on the C++ side (the ASan + UBSan suite). */
+  CHECK(strcmp(pegnav_state_string((pegnav_state)9), "unknown state") == 0);
+  CHECK(strcmp(pegnav_status_string((pegnav_status)-1), "unknown status") == 0);
   CHECK(strcmp(pegnav_version(), "1.0.0") == 0);
   CHECK(pegnav_navigator_state(NULL) == PEGNAV_DRIVING);
   return failures;

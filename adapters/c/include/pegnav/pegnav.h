@@ -26,8 +26,20 @@ extern "C" {
 #endif
 
 typedef struct pegnav_navigator pegnav_navigator;            /* opaque */
-typedef enum { PEGNAV_OK = 0, PEGNAV_ERROR = 1, PEGNAV_INVALID_ARGUMENT = 2 } pegnav_status;
-typedef enum { PEGNAV_DRIVING = 0, PEGNAV_REACHED = 1, PEGNAV_FAILED = 2 } pegnav_state;
+/* The *_RANGE_ enumerators are not values: they make the enums int-sized and let C++ read
+ * any int a C caller passes (pegnav_status_string, pegnav_set_log_callback refuse it). */
+typedef enum {
+  PEGNAV_OK = 0,
+  PEGNAV_ERROR = 1,
+  PEGNAV_INVALID_ARGUMENT = 2,
+  PEGNAV_STATUS_RANGE_ = 0x7fffffff
+} pegnav_status;
+typedef enum {
+  PEGNAV_DRIVING = 0,
+  PEGNAV_REACHED = 1,
+  PEGNAV_FAILED = 2,
+  PEGNAV_STATE_RANGE_ = 0x7fffffff
+} pegnav_state;
 typedef struct { double x, y, theta; } pegnav_pose;           /* map frame, m, rad */
 typedef struct { double x, y; } pegnav_point;
 typedef struct { double min_x, min_y, max_x, max_y, resolution; } pegnav_extent;
@@ -87,7 +99,8 @@ typedef enum {
   PEGNAV_FAIL_STUCK = 1,        /* no reachable waypoint, or the controller stuck, too often */
   PEGNAV_FAIL_STEP_LIMIT = 2,   /* max_steps */
   PEGNAV_FAIL_TIME_LIMIT = 3,   /* decision_time_limit / episode_time_limit */
-  PEGNAV_FAIL_PLUGIN_ERROR = 4  /* a plugin failed: the reason names it */
+  PEGNAV_FAIL_PLUGIN_ERROR = 4, /* a plugin failed: the reason names it */
+  PEGNAV_FAIL_REASON_RANGE_ = 0x7fffffff
 } pegnav_fail_reason;
 
 /* What a step may add to the pose and scan. */
@@ -142,7 +155,8 @@ typedef enum {
   PEGNAV_LOG_ERROR = 0,
   PEGNAV_LOG_WARNING = 1,
   PEGNAV_LOG_NOTE = 2,
-  PEGNAV_LOG_DEBUG = 3
+  PEGNAV_LOG_DEBUG = 3,
+  PEGNAV_LOG_LEVEL_RANGE_ = 0x7fffffff
 } pegnav_log_level;
 typedef void (*pegnav_log_callback)(pegnav_log_level level, const char* message, void* user);
 /* Hands every message at max_level or below to callback(level, message, user); the message is
