@@ -109,7 +109,7 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
       rec->last_input = nav_.policy_graph();
       rec->last_waypoint = nav_.waypoint();
     }
-    return r;
+    return std::move(r);  // every caller returns it at once
   };
 
   pose_ = scenario_.start;

@@ -151,7 +151,9 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
       if (o.on_result)
         if (auto w = o.on_result(r); !w) return w;  // the others stop after their episode
     }
-    if (!o.keep_trajectories) r.trajectory = {};  // frees the samples
+    // Frees the samples (`r.trajectory = {}` would pick the initializer-list assignment, which
+    // empties the vector but keeps its capacity).
+    if (!o.keep_trajectories) r.trajectory = std::vector<TrajectorySample>();
     results[item] = std::move(r);
     return ok();
   };

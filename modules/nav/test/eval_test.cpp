@@ -143,6 +143,9 @@ TEST_CASE("an eval that does not keep trajectories drops each once it was seen",
   for (std::size_t n : seen) CHECK(n > 1);
   for (std::size_t i = 0; i < dropped->size(); ++i) {
     CHECK((*dropped)[i].trajectory.empty());
+    // Its memory is given back, not only emptied (`v = {}` would keep the capacity: the
+    // soak's 23 KB per episode).
+    CHECK((*dropped)[i].trajectory.capacity() == 0);
     CHECK((*dropped)[i].steps == (*kept)[i].steps);
   }
 }
