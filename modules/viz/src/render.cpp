@@ -14,6 +14,8 @@
 #include <system_error>
 #include <utility>
 
+#include <fmt/core.h>
+
 namespace pegnav {
 namespace {
 
@@ -92,10 +94,14 @@ Result<void> check_style(const RenderStyle& s) {
       {"robot_radius_px", s.robot_radius_px},
       {"marker_radius_px", s.marker_radius_px},
       {"waypoint_radius_px", s.waypoint_radius_px},
-      {"title_size_px", s.title_size_px}};
+      {"title_size_px", s.title_size_px},
+      {"legend_text_px", s.legend_text_px}};
   for (const auto& [name, v] : sizes)
     if (!(v >= 0.0 && v <= 1000.0))
       return invalid("style." + std::string(name) + ": " + show(v) + " outside [0, 1000]");
+  if (s.annotate_min_side_px < 0)
+    return invalid("style.annotate_min_side_px: " + std::to_string(s.annotate_min_side_px) +
+                   " is negative");
   return ok();
 }
 
@@ -407,14 +413,38 @@ void draw_obstacles(cairo_t* cr, const Viewport& view, std::span<const DynamicOb
   }
 }
 
-void marker(cairo_t* cr, Point2 px, double radius, Rgba fill, const RenderStyle& s) {
-  if (radius <= 0.0) return;
-  disc(cr, px, radius);
+/// Fills the current path and outlines it.
+void fill_outlined(cairo_t* cr, Rgba fill, double outline_px, const RenderStyle& s) {
   set_colour(cr, fill);
   cairo_fill_preserve(cr);
   set_colour(cr, s.outline);
-  cairo_set_line_width(cr, 1.5);
+  cairo_set_line_width(cr, outline_px);
   cairo_stroke(cr);
+}
+
+void diamond(cairo_t* cr, Point2 px, double d) {
+  cairo_move_to(cr, px.x, px.y - d);
+  cairo_line_to(cr, px.x + d, px.y);
+  cairo_line_to(cr, px.x, px.y + d);
+  cairo_line_to(cr, px.x - d, px.y);
+  cairo_close_path(cr);
+}
+
+void marker(cairo_t* cr, Point2 px, double radius, Rgba fill, const RenderStyle& s) {
+  if (radius <= 0.0) return;
+  disc(cr, px, radius);
+  fill_outlined(cr, fill, 1.5, s);
+}
+
+/// The goal: a dot of 0.55 r and a ring from 1.3 r to 1.9 r, both outlined.
+void goal_marker(cairo_t* cr, Point2 px, double r, const RenderStyle& s) {
+  if (r <= 0.0) return;
+  marker(cr, px, 0.55 * r, s.goal, s);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, px.x, px.y, 1.9 * r, 0.0, 2.0 * pi);
+  cairo_new_sub_path(cr);
+  cairo_arc_negative(cr, px.x, px.y, 1.3 * r, 2.0 * pi, 0.0);
+  fill_outlined(cr, s.goal, 1.0, s);
 }
 
 void label(cairo_t* cr, Point2 px, const std::string& text, double size, const RenderStyle& s) {
@@ -432,26 +462,9 @@ void label(cairo_t* cr, Point2 px, const std::string& text, double size, const R
 void draw_markers(cairo_t* cr, const Viewport& view, const Scene& sc, const RenderStyle& s) {
   const double r = s.marker_radius_px;
   if (sc.start) marker(cr, view.to_pixel(*sc.start), r, s.start, s);
-  for (std::size_t i = 0; i < sc.goals.size(); ++i) {
-    const Point2 p = view.to_pixel(sc.goals[i]);
-    marker(cr, p, r, s.goal, s);
-    // Several goals are visited in order: number them.
-    if (sc.goals.size() > 1 && r > 0.0)
-      label(cr, {p.x + r + 2.0, p.y - r}, std::to_string(i + 1), std::max(10.0, 1.6 * r), s);
-  }
   if (sc.waypoint && s.waypoint_radius_px > 0.0) {
-    const Point2 p = view.to_pixel(*sc.waypoint);
-    const double d = s.waypoint_radius_px;
-    cairo_move_to(cr, p.x, p.y - d);
-    cairo_line_to(cr, p.x + d, p.y);
-    cairo_line_to(cr, p.x, p.y + d);
-    cairo_line_to(cr, p.x - d, p.y);
-    cairo_close_path(cr);
-    set_colour(cr, s.waypoint);
-    cairo_fill_preserve(cr);
-    set_colour(cr, s.outline);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
+    diamond(cr, view.to_pixel(*sc.waypoint), s.waypoint_radius_px);
+    fill_outlined(cr, s.waypoint, 1.5, s);
   }
   if (sc.robot && s.robot_radius_px > 0.0) {
     const Point2 c = view.to_pixel(sc.robot->position());
@@ -465,6 +478,16 @@ void draw_markers(cairo_t* cr, const Viewport& view, const Scene& sc, const Rend
     cairo_set_line_width(cr, 2.0);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_stroke(cr);
+  }
+  // Goals last, as targets: a dot and a ring with the robot's marker visible between them,
+  // so that a robot standing on its goal hides neither.
+  for (std::size_t i = 0; i < sc.goals.size(); ++i) {
+    const Point2 p = view.to_pixel(sc.goals[i]);
+    goal_marker(cr, p, r, s);
+    // Several goals are visited in order: number them.
+    if (sc.goals.size() > 1 && r > 0.0)
+      label(cr, {p.x + 1.9 * r + 2.0, p.y - r}, std::to_string(i + 1), std::max(10.0, 1.6 * r),
+            s);
   }
 }
 
@@ -483,12 +506,124 @@ void draw_title(cairo_t* cr, const std::string& title, const RenderStyle& s) {
   cairo_show_text(cr, title.c_str());
 }
 
+bool annotate(const Viewport& view, const RenderStyle& s) {
+  return std::min(view.width, view.height) >= s.annotate_min_side_px && s.legend_text_px > 0.0;
+}
+
+/// Bottom left: a bar of scale_bar_length(view width) with its length written above it.
+void draw_scale_bar(cairo_t* cr, const Viewport& view, const RenderStyle& s) {
+  if (!s.scale_bar || !annotate(view, s)) return;
+  const double len_m = scale_bar_length(view.width / view.px_per_m);
+  if (len_m <= 0.0) return;
+  const double t = s.legend_text_px, len = len_m * view.px_per_m;
+  const double x = t, y = view.height - t;
+  const std::string text = fmt::format("{:g} m", len_m);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, t);
+  cairo_rectangle(cr, x - 0.4 * t, y - 2.0 * t, len + 0.8 * t, 2.4 * t);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.8);
+  cairo_fill(cr);
+  set_colour(cr, s.outline);
+  cairo_rectangle(cr, x, y - 0.35 * t, len, 0.35 * t);
+  cairo_fill(cr);
+  cairo_move_to(cr, x, y - 0.7 * t);
+  cairo_show_text(cr, text.c_str());
+}
+
+/// Bottom right: one line per kind of thing the scene holds, each with its symbol.
+void draw_legend(cairo_t* cr, const Viewport& view, const Scene& sc, const RenderStyle& s) {
+  if (!s.legend || !annotate(view, s)) return;
+  enum class Sym { disc, square, line, thick_line, diamond, target, robot };
+  struct Entry {
+    Sym sym;
+    Rgba colour;
+    std::string text;
+  };
+  std::vector<Entry> rows;
+  if (sc.start) rows.push_back({Sym::disc, s.start, "start"});
+  if (!sc.goals.empty()) rows.push_back({Sym::target, s.goal, sc.goals.size() > 1 ? "goals, in order" : "goal"});
+  if (sc.robot) rows.push_back({Sym::robot, s.robot, "robot"});
+  if (!sc.trajectory.empty()) rows.push_back({Sym::line, s.trajectory, "trajectory"});
+  if (sc.waypoint) rows.push_back({Sym::diamond, s.waypoint, "chosen frontier"});
+  if (sc.policy_graph && s.draw_policy_graph)
+    rows.push_back({Sym::thick_line, s.policy_edge, "policy graph"});
+  if ((sc.roadmap && s.draw_roadmap) || (sc.policy_graph && s.draw_policy_graph)) {
+    rows.push_back({Sym::disc, s.node_known, "node: known"});
+    rows.push_back({Sym::disc, s.node_frontier, "node: frontier"});
+    rows.push_back({Sym::disc, s.node_path, "node: robot's path"});
+  }
+  if (!sc.frontier_cells.empty()) rows.push_back({Sym::square, s.frontier_cell, "frontier cells"});
+  if (!sc.obstacles.empty()) rows.push_back({Sym::disc, s.obstacle, "moving obstacle"});
+  if (drawable(sc.belief)) {
+    rows.push_back({Sym::square, s.belief_free, "explored"});
+    rows.push_back({Sym::square, s.belief_unknown, "unexplored"});
+  }
+  if (rows.empty()) return;
+  const double t = s.legend_text_px, line = 1.5 * t, sym = 1.6 * t, pad = 0.5 * t;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, t);
+  double text_w = 0.0;
+  for (const auto& e : rows) {
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, e.text.c_str(), &ext);
+    text_w = std::max(text_w, ext.x_advance);
+  }
+  const double w = pad + sym + pad + text_w + pad, h = 2 * pad + line * rows.size();
+  const double x0 = view.width - w - t, y0 = view.height - h - t;
+  cairo_rectangle(cr, x0, y0, w, h);
+  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
+  cairo_fill_preserve(cr);
+  set_colour(cr, s.outline);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Entry& e = rows[i];
+    const Point2 c{x0 + pad + sym / 2, y0 + pad + line * (i + 0.5)};
+    const double r = 0.35 * t;
+    switch (e.sym) {
+      case Sym::disc: marker(cr, c, r, e.colour, s); break;
+      case Sym::robot: marker(cr, c, r * 1.2, e.colour, s); break;
+      case Sym::target: goal_marker(cr, c, 0.32 * t, s); break;
+      case Sym::square:
+        cairo_rectangle(cr, c.x - r * 1.3, c.y - r * 1.3, 2.6 * r, 2.6 * r);
+        fill_outlined(cr, e.colour, 0.8, s);
+        break;
+      case Sym::line:
+      case Sym::thick_line:
+        cairo_move_to(cr, c.x - sym / 2, c.y);
+        cairo_line_to(cr, c.x + sym / 2, c.y);
+        set_colour(cr, e.colour);
+        cairo_set_line_width(cr, e.sym == Sym::line ? s.trajectory_width_px : s.policy_edge_width_px);
+        cairo_stroke(cr);
+        break;
+      case Sym::diamond:
+        diamond(cr, c, 1.4 * r);
+        fill_outlined(cr, e.colour, 1.0, s);
+        break;
+    }
+    set_colour(cr, s.outline);
+    cairo_move_to(cr, x0 + pad + sym + pad, c.y + 0.35 * t);
+    cairo_show_text(cr, e.text.c_str());
+  }
+}
+
 void extend(Point2& lo, Point2& hi, Point2 p, double r = 0.0) {
   lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r)};
   hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r)};
 }
 
 }  // namespace
+
+double scale_bar_length(double width_m) noexcept {
+  if (!(width_m > 0.0 && std::isfinite(width_m))) return 0.0;
+  const double target = width_m / 5.0;
+  double best = 0.0;
+  for (double decade = std::pow(10.0, std::floor(std::log10(target)) - 1.0); decade <= target;
+       decade *= 10.0)
+    for (double m : {1.0, 2.0, 5.0})
+      if (m * decade <= target * (1.0 + 1e-12)) best = std::max(best, m * decade);
+  return best;
+}
 
 NodeCategory category_from_feature(float value) noexcept {
   if (!std::isfinite(value)) return NodeCategory::known;
@@ -609,6 +744,8 @@ Result<void> render(const Scene& scene, Image& img, const RenderStyle& style) {
     draw_obstacles(cr, *view, scene.obstacles, style);
     draw_markers(cr, *view, scene, style);
     draw_title(cr, scene.title, style);
+    draw_scale_bar(cr, *view, style);
+    draw_legend(cr, *view, scene, style);
     if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
       return make_error(Errc::internal,
                         std::string("cairo drawing: ") + cairo_status_to_string(cairo_status(cr)));

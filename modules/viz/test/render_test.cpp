@@ -52,9 +52,13 @@ OccupancyGrid small_free_grid() {
   return OccupancyGrid(10, 8, 0.5, {2.0, -1.0}, Cell::free);
 }
 
+/// The layers are checked pixel by pixel without the legend and scale bar (which cover the
+/// corners); those have their own test.
 RenderStyle style_px(int side) {
   RenderStyle s;
   s.max_side_px = side;
+  s.legend = false;
+  s.scale_bar = false;
   return s;
 }
 
@@ -568,4 +572,78 @@ TEST_CASE("FrameWriter numbers frames and creates its directory", "[viz]") {
     CHECK(r.error().code == Errc::io);
     CHECK_THAT(r.error().message, Catch::Contains((dir.path() / "file" / "sub").string()));
   }
+}
+
+TEST_CASE("the scale bar is 1, 2 or 5 x 10^k metres, at most a fifth of the view", "[viz]") {
+  CHECK(scale_bar_length(10.0) == Approx(2.0));
+  CHECK(scale_bar_length(100.0) == Approx(20.0));
+  CHECK(scale_bar_length(7.0) == Approx(1.0));
+  CHECK(scale_bar_length(3.0) == Approx(0.5));
+  CHECK(scale_bar_length(320.0) == Approx(50.0));
+  CHECK(scale_bar_length(1e-3) == Approx(2e-4));
+  CHECK(scale_bar_length(0.0) == 0.0);
+  CHECK(scale_bar_length(-4.0) == 0.0);
+  CHECK(scale_bar_length(std::numeric_limits<double>::quiet_NaN()) == 0.0);
+  CHECK(scale_bar_length(std::numeric_limits<double>::infinity()) == 0.0);
+}
+
+TEST_CASE("a legend and a scale bar annotate pictures large enough for them", "[viz]") {
+  OccupancyGrid belief(40, 40, 0.25, {}, Cell::free);  // 10 m, 400 px: 40 px per metre
+  const std::vector<Point2> path{{1.0, 5.0}, {9.0, 5.0}};
+  Scene scene;
+  scene.belief = &belief;
+  scene.trajectory = path;
+  scene.start = path.front();
+  scene.goals = {path.back()};
+  RenderStyle on;
+  on.max_side_px = 400;
+  RenderStyle off = on;
+  off.legend = false;
+  off.scale_bar = false;
+  auto a = render(scene, on), b = render(scene, off);
+  REQUIRE(a);
+  REQUIRE(b);
+  const double t = on.legend_text_px;
+  // The legend's box, bottom right: nearly white over the explored gray.
+  const Rgba8 legend = a->pixel(a->width - static_cast<int>(t) - 3, a->height - static_cast<int>(t) - 3);
+  CHECK(legend.r > 235);
+  CHECK(near(b->pixel(b->width - static_cast<int>(t) - 3, b->height - static_cast<int>(t) - 3),
+             to8(on.belief_free)));
+  // The bar, bottom left: 2 m = 80 px long, in the outline colour.
+  const int bar_y = a->height - static_cast<int>(t) - 2;
+  for (int x : {static_cast<int>(t) + 2, static_cast<int>(t) + 78}) {
+    INFO("x " << x);
+    CHECK(near(a->pixel(x, bar_y), to8(on.outline)));
+    CHECK(near(b->pixel(x, bar_y), to8(on.belief_free)));
+  }
+  CHECK_FALSE(near(a->pixel(static_cast<int>(t) + 86, bar_y), to8(on.outline)));  // past 2 m
+  // Too small a picture gets neither.
+  RenderStyle small = on;
+  small.max_side_px = 200;
+  RenderStyle small_off = small;
+  small_off.legend = small_off.scale_bar = false;
+  auto c = render(scene, small), d = render(scene, small_off);
+  REQUIRE(c);
+  REQUIRE(d);
+  CHECK(c->data == d->data);
+}
+
+TEST_CASE("a robot standing on its goal hides neither marker", "[viz]") {
+  OccupancyGrid belief(20, 20, 0.5, {}, Cell::free);  // 10 m, 40 px per metre
+  Scene scene;
+  scene.belief = &belief;
+  scene.goals = {Point2{5.0, 5.0}};
+  scene.robot = Pose2{5.0, 5.0, M_PI / 2};  // heading up: the tick is away from the probe
+  const RenderStyle s = style_px(400);
+  auto img = render(scene, s);
+  REQUIRE(img);
+  const double m_per_px = 1.0 / img->view.px_per_m;
+  std::string along;
+  for (int k = 0; k <= 14; ++k) along += show(img->pixel_at({5.0 + k * m_per_px, 5.0})) + " ";
+  INFO("from the centre outwards, 1 px apart: " << along);
+  CHECK(near(img->pixel_at({5.0, 5.0}), to8(s.goal)));  // the goal's dot
+  // Between the dot (0.55 r) and the ring (1.3 r): the robot.
+  CHECK(near(img->pixel_at({5.0 + 0.75 * s.marker_radius_px * m_per_px, 5.0}), to8(s.robot)));
+  // On the ring (1.3 r .. 1.9 r): the goal again.
+  CHECK(near(img->pixel_at({5.0 + 1.6 * s.marker_radius_px * m_per_px, 5.0}), to8(s.goal)));
 }

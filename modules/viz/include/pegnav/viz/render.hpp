@@ -81,6 +81,12 @@ struct RenderStyle {
   double waypoint_radius_px = 8.0;
   Rgba outline{0.00, 0.00, 0.00};  ///< thin outline of markers, for contrast on any ground
   double title_size_px = 16.0;
+  /// A legend of what the scene holds (bottom right) and a scale bar (bottom left), on
+  /// pictures at least `annotate_min_side_px` on their shorter side.
+  bool legend = true;
+  bool scale_bar = true;
+  double legend_text_px = 12.0;
+  int annotate_min_side_px = 240;
 };
 
 /// Everything is optional (null / empty = not drawn); all coordinates in metres, map frame.
@@ -180,6 +186,10 @@ class FrameWriter {
   bool dir_ready_ = false;
   Image buffer_;  ///< reused from frame to frame
 };
+
+/// The scale bar's length for a view `width_m` metres wide: the largest 1, 2 or 5 x 10^k
+/// metres not above a fifth of it (0 for a width that is not positive and finite).
+double scale_bar_length(double width_m) noexcept;
 
 /// NodeCategory decoded from the policy input's category feature, written as 2c / 3 - 1 by the
 /// roadmap module's `category_feature` (known -1, frontier -1/3, path 1/3, robot 1): the
