@@ -53,6 +53,12 @@ expect 0 "seed_offset: 2" -- config --config "$tmp/child.yaml"
 expect 0 "fidelity: kinematic" -- config --config "$tmp/base.yaml" --set fidelity=kinematic
 expect 0 "plugin: optimistic" -- config --config "$configs/optimistic.yaml"
 expect 0 "difficulty: complex" -- config --config "$configs/utility.yaml"
+# Every runnable config that ships composes with its plugins and model (base.yaml and
+# train.yaml are bases that name no policy).
+for c in "$configs"/*.yaml; do
+  case "$(basename "$c")" in base.yaml | train.yaml) continue ;; esac
+  expect 0 "frontier_policy" -- config --config "$c"
+done
 expect 2 "malformed.yaml:3: malformed YAML" -- config --config "$tmp/malformed.yaml"
 expect 2 "unknown_key.yaml:3: navigator.frontier_policy.goal_wieght: unknown key" -- config --config "$tmp/unknown_key.yaml"
 expect 2 "range.yaml:3: navigator.motion_controller.step: value 50 out of range" -- config --config "$tmp/range.yaml"
