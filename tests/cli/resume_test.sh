@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `pegnav eval --resume` after SIGKILL at random moments: the resumed run ends with the same
-# episodes.csv, summaries and trajectories as an uninterrupted one (wall-clock columns aside),
+# episodes.csv, legs.csv, summaries and trajectories as an uninterrupted one (wall-clock columns aside),
 # and no finished episode is run again (its line, wall-clock columns included, survives as it was).
 # Usage: resume_test.sh <path to pegnav> [seed for the kill times]
 set -u
@@ -67,6 +67,8 @@ stable_csv() { cut -d, -f1-17,20- "$1"; }  # the test's maps and labels hold no 
 stable_md() { awk -F'|' -v OFS='|' 'NF == 10 { $7 = "" } { print }' "$1"; }
 check "episodes.csv differs" diff <(stable_csv whole/out/episodes.csv) <(stable_csv killed/out/episodes.csv)
 check "episodes.csv has not 30 rows" [ "$(wc -l < killed/out/episodes.csv)" -eq 31 ]
+check "legs.csv differs" diff whole/out/legs.csv killed/out/legs.csv
+check "legs.csv has not one leg per episode" [ "$(wc -l < killed/out/legs.csv)" -eq 31 ]
 check "summary.json differs" diff <(grep -v '"decision_ms"' whole/out/summary.json) <(grep -v '"decision_ms"' killed/out/summary.json)
 check "summary.md differs" diff <(stable_md whole/out/summary.md) <(stable_md killed/out/summary.md)
 check "trajectories differ" diff -r whole/out/trajectories killed/out/trajectories

@@ -182,7 +182,7 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   for (const auto& s : summary)
     fmt::print("{:<20} {:>8} {:>6.2f} {:>7.3f} {:>9.1f} {:>12.3f}\n", s.policy, s.episodes, s.sr,
                s.spl, s.avg_map, s.decision_ms);
-  fmt::print("wrote {}/episodes.csv, summary.json, summary.md\n", out.string());
+  fmt::print("wrote {}/episodes.csv, legs.csv, summary.json, summary.md\n", out.string());
   return 0;
 }
 

@@ -94,6 +94,18 @@ std::string episodes_csv_row(const EpisodeResult& r) {
       r.decision_ms_mean, r.collisions, to_string(r.status), csv::field(r.reason));
 }
 
+std::string legs_csv_rows(const EpisodeResult& r) {
+  std::string out;
+  for (std::size_t i = 0; i < r.legs.size(); ++i) {
+    const LegResult& L = r.legs[i];
+    out += fmt::format("{},{},{},{},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{:.3f},{},{:.2f}\n",
+                       r.episode, csv::field(r.map), r.seed, csv::field(r.policy), i + 1,
+                       L.goal.x, L.goal.y, L.reached ? 1 : 0, L.shortest_length_m,
+                       L.path_length_m, L.time_s, L.steps, L.explored_area_m2);
+  }
+  return out;
+}
+
 Result<EpisodesCsv> parse_episodes_csv(std::string_view text) {
   EpisodesCsv out;
   const std::string pinned = episodes_csv_header;

@@ -1,13 +1,17 @@
 // `pegnav eval --out DIR [--resume]`: an evaluation that a kill at any moment does not lose.
 #include <algorithm>
+#include <charconv>
 #include <map>
+#include <optional>
 #include <set>
+#include <tuple>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "pegnav/nav/files.hpp"
+#include "pegnav/nav/csv.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/nav/files.hpp"
 
 namespace pegnav {
 
@@ -68,6 +72,58 @@ std::optional<std::string> difference(const nlohmann::json& was, const nlohmann:
   return std::nullopt;
 }
 
+/// One record of legs.csv: its key and its text (line end included).
+struct LegLine {
+  std::string policy;
+  std::size_t episode = 0, leg = 0;
+  std::string text;
+};
+
+std::optional<std::size_t> to_index(const std::string& s) {
+  std::size_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+/// The complete records of legs.csv after its header; an unfinished last one (an append cut
+/// short by a kill) is left out.
+Result<std::vector<LegLine>> read_legs(const fs::path& file) {
+  auto text = files::read(file);
+  if (!text) return std::move(text).error();
+  std::vector<LegLine> out;
+  std::vector<std::string> fields;
+  std::size_t pos = 0, line = 0;
+  auto bad = [&] {
+    return make_error(Errc::invalid_input,
+                      fmt::format("{}: line {}: not a legs.csv record (cannot resume: fix or "
+                                  "remove the file)",
+                                  file.string(), line));
+  };
+  for (;;) {
+    if (pos >= text->size()) break;
+    const std::size_t begin = pos;
+    const auto r = csv::next_record(*text, pos, fields);
+    ++line;
+    if (r == csv::Read::unfinished) break;
+    const std::string_view record = std::string_view(*text).substr(begin, pos - begin);
+    if (r == csv::Read::bad_quote || (line == 1 && !record.starts_with(legs_csv_header)))
+      return bad();
+    if (line == 1) continue;
+    const auto episode = fields.size() == 13 ? to_index(fields[0]) : std::nullopt;
+    const auto leg = fields.size() == 13 ? to_index(fields[4]) : std::nullopt;
+    if (!episode || !leg) return bad();
+    out.push_back({fields[3], *episode, *leg, std::string(record)});
+  }
+  return out;
+}
+
+Result<void> write_legs(const fs::path& file, const std::vector<LegLine>& lines) {
+  std::string text = std::string(legs_csv_header) + "\n";
+  for (const auto& l : lines) text += l.text;
+  return files::write_atomically(file, text);
+}
+
 fs::path trajectory_file(const fs::path& dir, const EpisodeResult& r) {
   return dir / "trajectories" / r.policy / (std::to_string(r.episode) + ".csv");
 }
@@ -80,7 +136,8 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
   if (!tasks) return std::move(tasks).error();
   auto now = manifest(options, run, *tasks);
   if (!now) return std::move(now).error();
-  const fs::path manifest_file = dir / "eval.json", csv = dir / "episodes.csv";
+  const fs::path manifest_file = dir / "eval.json", csv = dir / "episodes.csv",
+                 legs = dir / "legs.csv";
   const std::string header =
       fmt::format("{},{}\n", episodes_csv_header, episodes_csv_status_columns);
   EvalOptions o = options;
@@ -110,6 +167,7 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
   if (fresh) {
     // The manifest comes first: an episodes.csv never exists without it.
     fs::remove(csv, ec);
+    fs::remove(legs, ec);
     if (auto w = files::write_atomically(manifest_file, now->dump(2) + "\n"); !w) return w.error();
   } else if (fs::exists(csv, ec)) {
     auto text = files::read(csv);
@@ -137,13 +195,31 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
     }
     o.done = std::move(parsed->rows);
   }
+  if (!fresh) {
+    // The legs of the finished episodes stay; those of an episode whose line is not in
+    // episodes.csv (killed in between) go, and it runs again.
+    std::vector<LegLine> kept;
+    if (fs::exists(legs, ec)) {
+      auto lines = read_legs(legs);
+      if (!lines) return std::move(lines).error();
+      std::set<std::pair<std::string, std::size_t>> finished;
+      for (const auto& r : o.done) finished.insert({r.policy, r.episode});
+      for (auto& l : *lines)
+        if (finished.contains({l.policy, l.episode})) kept.push_back(std::move(l));
+    }
+    if (auto w = write_legs(legs, kept); !w) return w.error();
+  }
   if (!fs::exists(csv, ec))
     if (auto w = files::append(csv, header); !w) return w.error();
+  if (!fs::exists(legs, ec))
+    if (auto w = files::append(legs, std::string(legs_csv_header) + "\n"); !w) return w.error();
 
-  // Each finished episode: its trajectory, then its line (so a line implies the trajectory).
+  // Each finished episode: its trajectory, its legs, then its line (so a line implies both).
   o.on_result = [&](const EpisodeResult& r) -> Result<void> {
     if (run.trajectories)
       if (auto w = write_trajectory_csv(r, trajectory_file(dir, r)); !w) return w;
+    if (const std::string rows = legs_csv_rows(r); !rows.empty())
+      if (auto w = files::append(legs, rows); !w) return w;
     return files::append(csv, episodes_csv_row(r));
   };
   o.keep_trajectories = false;  // written above; the rows below come from the file
@@ -166,6 +242,13 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
     return make_error(Errc::internal, fmt::format("{}: {} episodes written for {} run",
                                                   csv.string(), rows.size(), results->size()));
   if (auto w = write_episodes_csv(rows, csv); !w) return w.error();
+  auto leg_lines = read_legs(legs);
+  if (!leg_lines) return std::move(leg_lines).error();
+  std::stable_sort(leg_lines->begin(), leg_lines->end(), [&](const LegLine& a, const LegLine& b) {
+    return std::tuple(config_index[a.policy], a.episode, a.leg) <
+           std::tuple(config_index[b.policy], b.episode, b.leg);
+  });
+  if (auto w = write_legs(legs, *leg_lines); !w) return w.error();
   if (auto w = write_summaries(summarise(rows), dir, command, paired_spl(rows)); !w)
     return w.error();
   return std::move(rows);

@@ -14,6 +14,7 @@
 #include "pegnav/mapgen/generator.hpp"
 #include "pegnav/nav/csv.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/nav/files.hpp"
 #include "pegnav/world/map_io.hpp"
 
 using namespace pegnav;
@@ -55,6 +56,14 @@ std::vector<std::string> stable_rows(const fs::path& csv) {
     rows.push_back(episodes_csv_row(r));
   }
   return rows;
+}
+
+/// DIR/greedy.yaml: nearest_to_goal in waypoint fidelity, the config most cases run.
+fs::path write_greedy(const Dir& dir) {
+  return dir.write("greedy.yaml", "navigator:\n  fidelity: waypoint\n"
+                                  "  frontier_policy: {plugin: nearest_to_goal}\n"
+                                  "  graph_extractor: {plugin: path_extended}\n"
+                                  "  motion_controller: {plugin: waypoint}\n");
 }
 
 }  // namespace
@@ -116,12 +125,8 @@ TEST_CASE("eval gives identical tasks to every config and ignores --jobs", "[nav
 TEST_CASE("an eval that does not keep trajectories drops each once it was seen",
           "[nav][eval]") {
   Dir dir;
-  const auto a = dir.write("greedy.yaml", "navigator:\n  fidelity: waypoint\n"
-                                          "  frontier_policy: {plugin: nearest_to_goal}\n"
-                                          "  graph_extractor: {plugin: path_extended}\n"
-                                          "  motion_controller: {plugin: waypoint}\n");
   EvalOptions o;
-  o.configs = {a};
+  o.configs = {write_greedy(dir)};
   o.difficulty = "easy";
   o.episodes = 3;
   o.jobs = 2;
@@ -279,6 +284,59 @@ TEST_CASE("episodes.csv quotes awkward fields and reads them back", "[nav][eval]
   CHECK(episodes_csv_row(b) == row);
 }
 
+TEST_CASE("legs.csv: one row per leg, numbered from 1, none without legs", "[nav][eval][csv]") {
+  EpisodeResult r;
+  r.episode = 4;
+  r.map = "maps/a,b.png";
+  r.seed = 9;
+  r.policy = "utility";
+  CHECK(legs_csv_rows(r).empty());  // ended before its legs were set up
+  LegResult a;
+  a.goal = {10.0, 2.5};
+  a.reached = true;
+  a.shortest_length_m = 12.3456;
+  a.path_length_m = 14.0;
+  a.time_s = 15.25;
+  a.steps = 153;
+  a.explored_area_m2 = 321.126;
+  LegResult b;
+  b.goal = {-3.0, 7.0};
+  b.shortest_length_m = 20.0;
+  r.legs = {a, b};
+  CHECK(legs_csv_rows(r) ==
+        "4,\"maps/a,b.png\",9,utility,1,10.000,2.500,1,12.346,14.000,15.250,153,321.13\n"
+        "4,\"maps/a,b.png\",9,utility,2,-3.000,7.000,0,20.000,0.000,0.000,0,0.00\n");
+  // Every row has the header's columns (the map is one quoted field).
+  const std::string header = legs_csv_header;
+  CHECK(std::count(header.begin(), header.end(), ',') == 12);
+}
+
+TEST_CASE("eval writes legs.csv in (config, episode, leg) order", "[nav][eval][csv]") {
+  Dir dir;
+  EvalOptions o;
+  o.configs = {write_greedy(dir)};
+  o.overrides = {"map_source.plugin=dungeon_generator",
+                 "map_source.family=tunnel"};  // three targets per task
+  o.difficulty = "easy";
+  o.episodes = 2;
+  o.jobs = 2;
+  o.progress = false;
+  auto results = run_eval_in(o, registry(), dir.path / "out", EvalRunOptions{});
+  if (!results) FAIL(results.error().message);
+  auto text = files::read(dir.path / "out" / "legs.csv");
+  REQUIRE(text);
+  std::string want = std::string(legs_csv_header) + "\n";
+  auto direct = run_eval(o, registry());
+  REQUIRE(direct);
+  std::size_t legs = 0;
+  for (const auto& r : *direct) {
+    want += legs_csv_rows(r);
+    legs += r.legs.size();
+  }
+  CHECK(legs == 6);  // two tunnel tasks of three targets
+  CHECK(*text == want);
+}
+
 TEST_CASE("episodes.csv: a torn last line is dropped, damage elsewhere refused",
           "[nav][eval][csv]") {
   std::string text = std::string(episodes_csv_header) + "," + episodes_csv_status_columns + "\n";
@@ -347,12 +405,18 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   const std::string text = slurp(csv);
   const auto first_row = text.find('\n', text.find('\n') + 1) + 1;
   std::ofstream(csv, std::ios::trunc) << text.substr(0, first_row + 20);
+  // legs.csv as the kill left it: the three episodes' legs, the last one cut short.
+  const auto legs = dir.path / "part" / "legs.csv";
+  const std::string legs_text = slurp(legs);
+  std::ofstream(legs, std::ios::trunc) << legs_text.substr(0, legs_text.size() - 10);
   fs::remove(dir.path / "part" / "summary.json");
   run.resume = true;
   auto resumed = run_eval_in(o, registry(), dir.path / "part", run);
   if (!resumed) FAIL(resumed.error().message);
   CHECK(stable_rows(dir.path / "part" / "episodes.csv") ==
         stable_rows(dir.path / "whole" / "episodes.csv"));
+  // The legs of episodes without their line went and came back with their episodes.
+  CHECK(slurp(legs) == slurp(dir.path / "whole" / "legs.csv"));
   CHECK(fs::exists(dir.path / "part" / "summary.json"));
   CHECK(fs::exists(dir.path / "part" / "trajectories" / "greedy" / "2.csv"));
 
@@ -365,6 +429,14 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   CHECK_THAT(damaged.error().message, Catch::Contains("episodes.csv: line 2: misplaced quote") &&
                                           Catch::Contains("cannot resume"));
   std::ofstream(csv, std::ios::trunc) << good;
+  const std::string good_legs = slurp(legs);
+  std::ofstream(legs, std::ios::trunc)
+      << std::string(good_legs).replace(good_legs.find(",greedy,1,"), 10, ",greedy,x,");
+  damaged = run_eval_in(o, registry(), dir.path / "part", run);
+  REQUIRE_FALSE(damaged);
+  CHECK_THAT(damaged.error().message, Catch::Contains("legs.csv: line 2: not a legs.csv record") &&
+                                          Catch::Contains("cannot resume"));
+  std::ofstream(legs, std::ios::trunc) << good_legs;
 
   o.seed = 6;
   auto other = run_eval_in(o, registry(), dir.path / "part", run);

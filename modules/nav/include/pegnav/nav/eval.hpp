@@ -67,6 +67,18 @@ inline constexpr const char* episodes_csv_status_columns = "status,reason";
 /// field holding a comma, a quote or a line break is quoted ("" for a quote inside).
 std::string episodes_csv_row(const EpisodeResult& r);
 
+/// The columns of legs.csv, next to episodes.csv: one row per leg of every episode, in the
+/// order its goals are visited (a single-goal task has one leg). `reached` is 0 or 1 (the
+/// figures of a leg not reached are 0, as in episode.json); `time_s` is simulated time,
+/// `explored_area_m2` the area known when the leg ended.
+inline constexpr const char* legs_csv_header =
+    "episode,map,seed,policy,leg,goal_x,goal_y,reached,shortest_length_m,path_length_m,time_s,"
+    "steps,explored_area_m2";
+
+/// The legs.csv lines of one episode (legs numbered from 1), each ending in '\n'; none for an
+/// episode that ended before its legs were set up (an unreadable map, a start in a wall).
+std::string legs_csv_rows(const EpisodeResult& r);
+
 /// episodes.csv as read back: the rows hold what the columns hold (one goal, no legs, no
 /// trajectory; `status` and `reason` stay empty/`running` in a file without those columns).
 struct EpisodesCsv {
