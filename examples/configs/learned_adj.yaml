@@ -3,11 +3,10 @@
 # the path-extended graph, trained by scripts/train-paper (row adj: train.yaml with
 # graph_extractor.plugin=adjacent, the shipped model's budget) — the shipped model
 # lib/pegnav/models/learned_adj.pt (96 KB, results/training/paper/adj/).
-# Known defect: in kinematic fidelity (base.yaml's, so this file's) the `adjacent` extractor
-# fails with every policy tried (learned_adj and nearest_to_goal: SR 0 on 4 generated easy
-# maps, a decision nearly every step, `graph_extractor.range=5` no better); it was trained and
-# works in waypoint fidelity (`--set fidelity=waypoint`: generated medium map 3 reached, SPL
-# 0.89). results/README.md, "The paper's rows: trained models".
+# Known defect: in kinematic fidelity (base.yaml's, so this file's) the model stalls (SR 0 on 4
+# generated easy maps, a decision nearly every step, `graph_extractor.range=5` no better); it
+# was trained and works in waypoint fidelity (`--set fidelity=waypoint`: generated medium
+# map 3 reached, SPL 0.89). results/README.md, "The paper's rows: trained models".
 extends: learned.yaml
 navigator:
   graph_extractor: {plugin: adjacent}
