@@ -87,17 +87,20 @@ std::optional<std::size_t> to_index(const std::string& s) {
 }
 
 /// The complete records of legs.csv after its header; an unfinished last one (an append cut
-/// short by a kill) is left out.
+/// short by a kill) is left out. A record that is not one, or a leg twice, is refused.
 Result<std::vector<LegLine>> read_legs(const fs::path& file) {
   auto text = files::read(file);
   if (!text) return std::move(text).error();
+  const std::string_view header = legs_csv_header;
+  const auto columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   std::vector<LegLine> out;
+  std::set<std::tuple<std::string, std::size_t, std::size_t>> seen;
   std::vector<std::string> fields;
   std::size_t pos = 0, line = 0;
   auto bad = [&] {
     return make_error(Errc::invalid_input,
-                      fmt::format("{}: line {}: not a legs.csv record (cannot resume: fix or "
-                                  "remove the file)",
+                      fmt::format("{}: line {}: not a legs.csv record, or a leg twice (cannot "
+                                  "resume: fix or remove the file)",
                                   file.string(), line));
   };
   for (;;) {
@@ -110,9 +113,9 @@ Result<std::vector<LegLine>> read_legs(const fs::path& file) {
     if (r == csv::Read::bad_quote || (line == 1 && !record.starts_with(legs_csv_header)))
       return bad();
     if (line == 1) continue;
-    const auto episode = fields.size() == 13 ? to_index(fields[0]) : std::nullopt;
-    const auto leg = fields.size() == 13 ? to_index(fields[4]) : std::nullopt;
-    if (!episode || !leg) return bad();
+    const auto episode = fields.size() == columns ? to_index(fields[0]) : std::nullopt;
+    const auto leg = fields.size() == columns ? to_index(fields[4]) : std::nullopt;
+    if (!episode || !leg || !seen.insert({fields[3], *episode, *leg}).second) return bad();
     out.push_back({fields[3], *episode, *leg, std::string(record)});
   }
   return out;

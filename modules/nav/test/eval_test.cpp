@@ -436,6 +436,14 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   REQUIRE_FALSE(damaged);
   CHECK_THAT(damaged.error().message, Catch::Contains("legs.csv: line 2: not a legs.csv record") &&
                                           Catch::Contains("cannot resume"));
+  // A leg twice.
+  const std::string first_leg = good_legs.substr(good_legs.find('\n') + 1,
+                                                 good_legs.find('\n', good_legs.find('\n') + 1) -
+                                                     good_legs.find('\n'));
+  std::ofstream(legs, std::ios::trunc) << good_legs << first_leg;
+  damaged = run_eval_in(o, registry(), dir.path / "part", run);
+  REQUIRE_FALSE(damaged);
+  CHECK_THAT(damaged.error().message, Catch::Contains("legs.csv: line 5: not a legs.csv record, or a leg twice"));
   std::ofstream(legs, std::ios::trunc) << good_legs;
 
   o.seed = 6;
