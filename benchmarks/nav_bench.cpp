@@ -115,6 +115,10 @@ void BM_decision_step(benchmark::State& st, const std::string& policy) {
 /// path part of G_p), and stands still, so the roadmap update sees no new cells (its cost while
 /// exploring is in BM_roadmap_update). Counters: mean microseconds per part of the step, and
 /// the sizes reached (roadmap nodes, policy-graph nodes).
+/// BM_navigator_drive is the same state with a robot that keeps driving: each timed step
+/// moves it 5 cm further along the route (1 m/s at 20 Hz), for 800 steps (40 m), so its roadmap
+/// node, the nodes the scan sees and the route change from step to step. The drive ends 35 m of
+/// route before the goal, short of seeing into the goal's hole.
 struct StepBenchSetup {
   int scale;   ///< map width and height multiplied by this
   int holes;   ///< unknown squares besides the one around the goal
@@ -125,7 +129,7 @@ StepBenchSetup step_setup(std::size_t target) {
   return {3, 5};
 }
 
-void BM_navigator_step(benchmark::State& st, const std::string& policy) {
+void BM_navigator_step(benchmark::State& st, const std::string& policy, bool drive) {
   const auto target = static_cast<std::size_t>(st.range(0));
   const StepBenchSetup setup = step_setup(target);
   // The robot stands still on purpose: the controller's stuck detector is off
@@ -216,9 +220,28 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
       if (ended(observe(pose, nullptr), "while driving")) return;
     }
   }
+  // The drive after the warm-up: a point every 5 cm from where the robot stands.
+  std::vector<Point2> ahead;
+  if (drive) {
+    double along_route = 0.0, total = 0.0;
+    for (std::size_t i = 1; i < route.size(); ++i) total += distance(route[i - 1], route[i]);
+    for (std::size_t i = 1; i < route.size(); ++i) {
+      const double len = distance(route[i - 1], route[i]);
+      for (double t = 0.0; t < len; t += 0.05) {
+        const double at = along_route + t;
+        if (at > travelled && at < total - 35.0)
+          ahead.push_back(route[i - 1] + (t / len) * (route[i] - route[i - 1]));
+      }
+      along_route += len;
+    }
+  }
   StepTiming sum;
-  std::size_t nodes = 0;
+  std::size_t nodes = 0, step = 0;
   for (auto _ : st) {
+    if (!ahead.empty()) {
+      const Point2 q = ahead[std::min(step++, ahead.size() - 1)];
+      pose = Pose2{q.x, q.y, 0.0};
+    }
     if (ended(observe(pose, nullptr), "")) return;
     const StepTiming& t = nav.last_timing();
     sum.sensing += t.sensing;
@@ -239,6 +262,11 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy) {
   st.counters["policy_nodes"] = static_cast<double>(nodes);
   st.counters["frontier_nodes"] = static_cast<double>(nav.policy_graph().action_indices.size());
   st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(nav.roadmap()));
+  if (drive) st.counters["driven_m"] = 0.05 * static_cast<double>(std::min(step, ahead.size()));
+}
+
+void BM_navigator_drive(benchmark::State& st, const std::string& policy, bool drive) {
+  BM_navigator_step(st, policy, drive);
 }
 
 void BM_eval_throughput(benchmark::State& st, const std::string& fidelity) {
@@ -274,14 +302,20 @@ BENCHMARK_CAPTURE(BM_decision_step, utility, std::string("utility"))->Unit(bench
 BENCHMARK_CAPTURE(BM_decision_step, optimistic, std::string("optimistic"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_decision_step, oracle, std::string("oracle"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"))
+BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"), false)
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"))
+BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"), false)
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_navigator_step, random, std::string("random"))
+BENCHMARK_CAPTURE(BM_navigator_step, random, std::string("random"), false)
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"))
+BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"), false)
     ->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_drive, nearest_to_goal, std::string("nearest_to_goal"), true)
+    ->Arg(1000)->Arg(10000)->Iterations(800)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_drive, utility, std::string("utility"), true)
+    ->Arg(1000)->Arg(10000)->Iterations(800)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_drive, random, std::string("random"), true)
+    ->Arg(1000)->Arg(10000)->Iterations(800)->Unit(benchmark::kMicrosecond);
 // 50 complex episodes, one thread, run once (minutes of work: filter it in on purpose).
 BENCHMARK_CAPTURE(BM_eval_throughput, waypoint, std::string("waypoint"))
     ->Arg(50)

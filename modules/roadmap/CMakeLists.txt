@@ -1,5 +1,6 @@
 pegnav_add_module(roadmap
-  SOURCES src/geometry.cpp src/frontiers.cpp src/planning.cpp src/roadmap_builder.cpp
+  SOURCES src/geometry.cpp src/frontiers.cpp src/planning.cpp src/dstar_lite.cpp
+          src/roadmap_builder.cpp
           src/policy_graph.cpp
   PUBLIC_DEPS pegnav::core Boost::graph)
 

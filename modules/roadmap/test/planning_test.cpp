@@ -191,3 +191,72 @@ TEST_CASE("A* gives the same path when called again and after other searches",
       REQUIRE(astar(big, 0, t) == first[t]);
     }
 }
+
+TEST_CASE("D* Lite kept across changes gives A*'s path lengths", "[roadmap][planning]") {
+  // A roadmap that grows by vertices and edges and loses reported edges, a start that moves and
+  // a target that changes now and then: every answer has A*'s length (or both have none), runs
+  // along edges of the graph, and a repeated call expands nothing.
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    INFO("seed " << seed);
+    std::mt19937_64 rng(seed);
+    Roadmap g = random_graph(seed + 100, 30, 0.12);
+    DStarLite search;
+    RoadmapVertex from = 0, to = 1;
+    std::size_t repaired = 0, found = 0;
+    for (int round = 0; round < 400; ++round) {
+      const double r = uniform01(rng);
+      const auto n = boost::num_vertices(g);
+      if (r < 0.2) {
+        const auto v = add_node(g, {uniform_real(rng, 0.0, 10.0), uniform_real(rng, 0.0, 10.0)});
+        for (int k = 0; k < 3; ++k) connect(g, v, uniform_index(rng, n));
+      } else if (r < 0.45) {
+        connect(g, uniform_index(rng, n), uniform_index(rng, n));
+      } else if (r < 0.6 && boost::num_edges(g) > 0) {
+        auto e = boost::edges(g).first;
+        std::advance(e, static_cast<long>(uniform_index(rng, boost::num_edges(g))));
+        const auto a = boost::source(*e, g), b = boost::target(*e, g);
+        const double length = g[*e].length;
+        boost::remove_edge(a, b, g);
+        search.edge_removed(g, a, b, length);
+      } else if (r < 0.8) {
+        from = uniform_index(rng, boost::num_vertices(g));
+      } else if (r < 0.85) {
+        to = uniform_index(rng, boost::num_vertices(g));
+      }
+      const auto want = astar(g, from, to);
+      const auto got = search.path(g, from, to);
+      REQUIRE(got.has_value() == want.has_value());
+      if (!got) continue;
+      ++found;
+      REQUIRE(got->front() == from);
+      REQUIRE(got->back() == to);
+      for (std::size_t i = 1; i < got->size(); ++i)
+        REQUIRE(boost::edge((*got)[i - 1], (*got)[i], g).second);
+      REQUIRE(path_length(g, *got) == Approx(path_length(g, *want)).epsilon(1e-9));
+      repaired += search.last_expanded() < boost::num_vertices(g) / 4;
+      REQUIRE(search.path(g, from, to) == got);  // nothing changed: the same path, no work
+      CHECK(search.last_expanded() == 0);
+    }
+    CHECK(found > 100);
+    CHECK(repaired > 50);  // most calls repair rather than search the graph again
+  }
+}
+
+TEST_CASE("D* Lite starts afresh on another graph or when it cannot follow a change",
+          "[roadmap][planning]") {
+  Roadmap a = random_graph(11, 40, 0.15), b = random_graph(12, 40, 0.15);
+  DStarLite search;
+  REQUIRE(search.path(a, 0, 5) == astar(a, 0, 5));
+  CHECK(search.path(b, 0, 5).has_value() == astar(b, 0, 5).has_value());
+  // An edge removed without telling it: the edge list no longer extends the one it saw.
+  auto e = boost::edges(b).first;
+  boost::remove_edge(*e, b);
+  const auto want = astar(b, 0, 5);
+  const auto got = search.path(b, 0, 5);
+  REQUIRE(got.has_value() == want.has_value());
+  if (got) CHECK(path_length(b, *got) == Approx(path_length(b, *want)));
+  CHECK_FALSE(search.path(b, 0, 40));  // outside the graph
+  CHECK(search.path(b, 3, 3) == std::vector<RoadmapVertex>{3});
+  b.clear();
+  CHECK_FALSE(search.path(b, 0, 1));
+}

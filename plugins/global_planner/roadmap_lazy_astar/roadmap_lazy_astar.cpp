@@ -37,6 +37,7 @@ void RoadmapLazyAstar::reset() {
   waypoint_.reset();
   to_goal_ = false;
   components_ = RoadmapComponents{};
+  search_.clear();
 }
 
 void RoadmapLazyAstar::begin(const PlanningContext& ctx) {
@@ -48,14 +49,18 @@ void RoadmapLazyAstar::begin(const PlanningContext& ctx) {
 
 std::optional<std::vector<RoadmapVertex>> RoadmapLazyAstar::lazy_astar(
     const PlanningContext& ctx, RoadmapVertex target) {
+  const Roadmap& g = *ctx.roadmap;
   for (int attempt = 0; attempt < p_.lazy_attempts; ++attempt) {
-    auto path = astar(*ctx.roadmap, ctx.robot_vertex, target);
+    auto path = search_.path(g, ctx.robot_vertex, target);
     if (!path) return path;
-    const auto blocked =
-        blocked_edges(*ctx.roadmap, *ctx.belief, *path, ctx.robot_vertex, ctx.robot_radius);
+    const auto blocked = blocked_edges(g, *ctx.belief, *path, ctx.robot_vertex, ctx.robot_radius);
     if (blocked.empty()) return path;
-    for (const auto& [a, b] : blocked)
-      if (ctx.editor->remove_edge(a, b)) components_.invalidate();
+    for (const auto& [a, b] : blocked) {
+      const double length = g[boost::edge(a, b, g).first].length;  // an edge of the path
+      if (!ctx.editor->remove_edge(a, b)) continue;
+      components_.invalidate();
+      search_.edge_removed(g, a, b, length);
+    }
   }
   return std::nullopt;
 }
@@ -169,8 +174,13 @@ Result<std::optional<GlobalPlan>> RoadmapLazyAstar::recover(const PlanningContex
     // The roadmap's clearance test passed this edge but the controller, with its safety
     // margin, could not drive it (typically a corner cut close): the edge the robot is nearest
     // to goes, so the next plan routes around it instead of sending the robot back.
+    // The roadmap may have grown since the last search, so the search is not told of this
+    // removal but starts afresh.
     if (const std::size_t i = nearest_segment(*ctx.roadmap, route_, ctx.robot.position()))
-      if (ctx.editor->remove_edge(route_[i - 1], route_[i])) components_.invalidate();
+      if (ctx.editor->remove_edge(route_[i - 1], route_[i])) {
+        components_.invalidate();
+        search_.clear();
+      }
     route_.clear();
   }
   if (waypoint_) blacklist_.push_back(*waypoint_);

@@ -1,8 +1,11 @@
 #pragma once
 /// Global planner on the roadmap (paper, section V-B, and the navigator's recoveries):
-///  - plan_to: A* from the robot's node to the chosen node with lazy edge checks (Lazy PRM): an
-///    edge laid while the cells beside it were unknown may now pass closer than the robot
-///    radius to a wall; such edges of the found path are removed and the search repeated;
+///  - plan_to: the shortest path from the robot's node to the chosen node with lazy edge checks
+///    (Lazy PRM): an edge laid while the cells beside it were unknown may now pass closer than
+///    the robot radius to a wall; such edges of the found path are removed and the search
+///    repeated. The search is D* Lite (pegnav/roadmap/planning.hpp): while the policy keeps its
+///    choice, the next decision repairs the last search for the robot's move and the roadmap's
+///    growth instead of searching the roadmap again (the paths have A*'s lengths);
 ///  - plan_to_goal: once the goal is observed and reachable, it is the waypoint. The robot only
 ///    has to come within the goal tolerance, so a goal next to a wall is approached at the
 ///    nearest observed point where the robot's disc fits: the goal itself, else points on rings
@@ -88,6 +91,7 @@ class RoadmapLazyAstar {
   std::vector<Point2> approach_;
   std::vector<std::pair<double, RoadmapVertex>> near_;
   RoadmapComponents components_;  ///< which nodes the robot's part of the roadmap holds
+  DStarLite search_;  ///< the last target's shortest paths, repaired between decisions
 };
 static_assert(GlobalPlanner<RoadmapLazyAstar>);
 

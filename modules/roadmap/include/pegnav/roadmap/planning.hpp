@@ -70,6 +70,53 @@ class RoadmapComponents {
   RoadmapVertex last_source_ = 0, last_target_ = 0;     ///< the last edge merged
 };
 
+/// Shortest paths to one target, repaired instead of searched again (D* Lite, Koenig and
+/// Likhachev 2002): the search runs backwards from the target with the Euclidean distance to
+/// the start as heuristic and keeps its distances between calls. A later call for the same
+/// target from another start, on a roadmap that has grown since (vertices and edges appended,
+/// as the builder does) or lost edges through `edge_removed`, re-expands only the vertices the
+/// change affects; a call that changes nothing costs O(path). A new target, another graph, or a
+/// change it cannot follow (the edge list no longer extends the one it saw) starts afresh.
+/// The paths are shortest paths, as `astar`'s: the same length, and the same vertices unless
+/// two routes tie to the last bit. A path is checked against its kept distance before it is
+/// returned and planned again from scratch if they disagree, so a wrong repair cannot leak out.
+class DStarLite {
+ public:
+  /// The shortest path from `from` to `to` (both included), `nullopt` when there is none or a
+  /// vertex is not in the graph.
+  std::optional<std::vector<RoadmapVertex>> path(const Roadmap& graph, RoadmapVertex from,
+                                                 RoadmapVertex to);
+  /// The edge a-b, seen by the last `path` on `graph`, was removed from it, and nothing else
+  /// changed since that call: the kept distances are repaired on the next call.
+  void edge_removed(const Roadmap& graph, RoadmapVertex a, RoadmapVertex b, double length);
+  /// Forget everything (the next call searches afresh).
+  void clear() noexcept { valid_ = false; }
+  /// Vertices expanded by the last `path` call (its cost, for tests and benchmarks).
+  std::size_t last_expanded() const noexcept { return expanded_; }
+
+ private:
+  using Key = std::pair<double, double>;
+  Key key(RoadmapVertex v) const;
+  void restart(const Roadmap& g, RoadmapVertex from, RoadmapVertex to);
+  bool follow(const Roadmap& g);  ///< merges edges appended since the last call; false: cannot
+  void relax_into(RoadmapVertex u, RoadmapVertex v, double length);  ///< edge u-v now exists
+  void recompute(const Roadmap& g, RoadmapVertex u);  ///< rhs(u) from all its neighbours
+  void touch(RoadmapVertex v);  ///< queue v when it is inconsistent
+  void search(const Roadmap& g, RoadmapVertex from);
+  std::optional<std::vector<RoadmapVertex>> extract(const Roadmap& g, RoadmapVertex from) const;
+
+  std::vector<double> g_, rhs_;
+  std::vector<std::pair<Key, RoadmapVertex>> open_;  ///< a binary min-heap; stale entries skipped
+  const Roadmap* graph_ = nullptr;
+  bool valid_ = false;
+  RoadmapVertex target_ = no_vertex, start_ = no_vertex;
+  Point2 start_position_{};
+  double km_ = 0.0;  ///< the heuristic's offset after start moves (D* Lite's k_m)
+  std::size_t edges_ = 0;                            ///< edges seen (the list's length then)
+  RoadmapVertex last_source_ = 0, last_target_ = 0;  ///< the last edge of the list then
+  std::size_t expanded_ = 0;
+};
+
 /// The index i (>= 1) of the segment path[i-1]-path[i] nearest to `p`, the first on ties;
 /// 0 when `path` has fewer than two vertices.
 std::size_t nearest_segment(const Roadmap& graph, std::span<const RoadmapVertex> path, Point2 p);
