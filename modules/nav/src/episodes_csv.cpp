@@ -2,7 +2,6 @@
 // tells a torn last line (an append cut short by a kill) from a damaged file.
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <string_view>
 
@@ -17,12 +16,6 @@ namespace {
 
 constexpr std::size_t pinned_columns = 20, all_columns = 22;
 
-template <class T>
-bool number(const std::string& s, T& v) {
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc{} && p == s.data() + s.size() && !s.empty();
-}
-
 Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t line) {
   // clang-format off
   static constexpr std::array<std::string_view, all_columns> names = {
@@ -36,10 +29,10 @@ Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t l
   int success = 0;
   std::size_t bad = all_columns;
   auto u = [&](std::size_t i, auto& v) {
-    if (!number(f[i], v) && bad == all_columns) bad = i;
+    if (!csv::number(f[i], v) && bad == all_columns) bad = i;
   };
   auto d = [&](std::size_t i, double& v) {
-    if ((!number(f[i], v) || !std::isfinite(v)) && bad == all_columns) bad = i;
+    if ((!csv::number(f[i], v) || !std::isfinite(v)) && bad == all_columns) bad = i;
   };
   u(0, r.episode);
   r.map = f[1];

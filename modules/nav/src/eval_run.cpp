@@ -1,6 +1,5 @@
 // `pegnav eval --out DIR [--resume]`: an evaluation that a kill at any moment does not lose.
 #include <algorithm>
-#include <charconv>
 #include <map>
 #include <optional>
 #include <set>
@@ -81,8 +80,7 @@ struct LegLine {
 
 std::optional<std::size_t> to_index(const std::string& s) {
   std::size_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+  if (!csv::number(s, v)) return std::nullopt;
   return v;
 }
 

@@ -3,6 +3,7 @@
 /// --csv`): a field holding a comma, a double quote or a line break is written in double
 /// quotes with its quotes doubled, and read back to the same text.
 
+#include <charconv>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -23,5 +24,13 @@ enum class Read {
 /// Splits the record starting at `pos` into `fields`. A line end is "\n" or "\r\n"; inside
 /// quotes it belongs to the field.
 Read next_record(std::string_view text, std::size_t& pos, std::vector<std::string>& fields);
+
+/// Reads a whole field as a number (`std::from_chars`: no sign for unsigned types, no spaces,
+/// no trailing text); false, `v` unspecified, when it is not one.
+template <class T>
+bool number(std::string_view s, T& v) {
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc{} && p == s.data() + s.size() && !s.empty();
+}
 
 }  // namespace pegnav::csv
