@@ -28,6 +28,25 @@ add_test(NAME cli:faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh 
 add_test(NAME cli:resume_after_kill
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_test.sh $<TARGET_FILE:pegnav>)
 set_tests_properties(cli:faults cli:resume_after_kill PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+# report.html rendered by a real browser (Debian's chromium; scripts/deps installs it).
+find_program(PEGNAV_CHROMIUM NAMES chromium chromium-browser)
+if(PEGNAV_CHROMIUM)
+  add_test(NAME cli:report_renders_in_chromium
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_chromium_test.sh $<TARGET_FILE:pegnav>
+                   ${PEGNAV_CHROMIUM})
+  set_tests_properties(cli:report_renders_in_chromium PROPERTIES ENVIRONMENT "PEGNAV_PLUGIN_PATH=")
+else()
+  message(STATUS "pegnav: chromium not found, the report's browser test is not registered. "
+                 "Install it with: apt-get install chromium (or run scripts/deps)")
+endif()
+# scripts/reproduce-paper --quick (the learned rows need the LibTorch build).
+if(TARGET pegnav-train)
+  add_test(NAME scripts:reproduce_paper_quick
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_paper_test.sh $<TARGET_FILE:pegnav>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts:reproduce_paper_quick PROPERTIES
+    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
+endif()
 if(TARGET pegnav-train)
   add_test(NAME cli:train_resume_after_kill
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:pegnav-train>)

@@ -1,7 +1,7 @@
 # The pegnav executable: one source file per subcommand.
 file(GLOB PEGNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(pegnav ${PEGNAV_CLI_SOURCES})
-target_link_libraries(pegnav PRIVATE pegnav::nav CLI11::CLI11 fmt::fmt)
+target_link_libraries(pegnav PRIVATE pegnav::nav pegnav::report CLI11::CLI11 fmt::fmt)
 foreach(_m world sim mapgen viz)
   if(TARGET pegnav_${_m})
     target_link_libraries(pegnav PRIVATE pegnav::${_m})

@@ -12,6 +12,7 @@
 #include "pegnav/nav/compose.hpp"
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
+#include "pegnav/report/report.hpp"
 #include "pegnav/viz/render.hpp"
 
 namespace pegnav::cli {
@@ -145,6 +146,7 @@ struct EvalCli {
   int episodes = 0, jobs = 0, limit = 0, offset = 0;
   bool trajectories = false;
   bool resume = false;  ///< --resume: continue the run in --out
+  int report_pictures = 2;  ///< --report-pictures: worst episodes drawn per policy
 };
 
 int eval_command(const Common& common, const EvalCli& c, const std::string& cmdline) {
@@ -176,13 +178,26 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
   command.pop_back();
   auto results = run_eval_in(o, reg, out, {command, c.resume, c.trajectories});
   if (!results) return fail(results.error());
+  // report.html: pictures first (re-running the worst episodes), then the page. Without its
+  // pictures the page is still written, and says so.
+  ReportInput report{command, *results, {}};
+  if (c.report_pictures > 0) {
+    auto pictures = render_thumbnails(
+        o, reg, *results, worst_episodes(*results, static_cast<std::size_t>(c.report_pictures)));
+    if (pictures)
+      report.thumbnails = std::move(*pictures);
+    else
+      log::warning("report.html without pictures: " + pictures.error().message);
+  }
+  if (auto w = write_report(report, out / "report.html"); !w) return fail(w.error());
   const auto summary = summarise(*results);
   fmt::print("{:<20} {:>8} {:>6} {:>7} {:>9} {:>12}\n", "policy", "episodes", "SR", "SPL",
              "Avg Map", "decision ms");
   for (const auto& s : summary)
     fmt::print("{:<20} {:>8} {:>6.2f} {:>7.3f} {:>9.1f} {:>12.3f}\n", s.policy, s.episodes, s.sr,
                s.spl, s.avg_map, s.decision_ms);
-  fmt::print("wrote {}/episodes.csv, legs.csv, summary.json, summary.md\n", out.string());
+  fmt::print("wrote {}/episodes.csv, legs.csv, summary.json, summary.md, report.html\n",
+             out.string());
   return 0;
 }
 
@@ -259,6 +274,10 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--trajectories", o->trajectories,
                   "also write trajectories/<policy>/<episode>.csv");
+    cmd->add_option("--report-pictures", o->report_pictures,
+                    "worst episodes per policy drawn in report.html, re-run for the purpose "
+                    "(default 2; 0: none)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--set", o->set, "override a config key for every config");
     cmd->add_option("--out", o->out, "output directory")->required();
     cmd->add_flag("--resume", o->resume,

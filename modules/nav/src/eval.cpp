@@ -6,6 +6,7 @@
 #include <mutex>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -210,6 +211,22 @@ std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results) 
   return out;
 }
 
+std::pair<double, double> bootstrap_mean_ci(std::span<const double> values) {
+  const auto n = values.size();
+  if (n == 0) return {0.0, 0.0};
+  constexpr int resamples = 10000;
+  std::mt19937_64 rng(0);
+  std::vector<double> means(resamples);
+  for (auto& m : means) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      s += values[static_cast<std::size_t>(((rng() >> 32) * static_cast<std::uint64_t>(n)) >> 32)];
+    m = s / static_cast<double>(n);
+  }
+  std::sort(means.begin(), means.end());
+  return {means[resamples / 40], means[resamples - 1 - resamples / 40]};
+}
+
 std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results) {
   // SPL per policy (in order of appearance) and episode.
   std::vector<std::string> policies;
@@ -239,20 +256,8 @@ std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results) {
       p.better += x > 1e-9;
       p.worse += x < -1e-9;
     }
-    const auto n = d.size();
-    p.mean_diff = sum / static_cast<double>(n);
-    constexpr int resamples = 10000;
-    std::mt19937_64 rng(0);
-    std::vector<double> means(resamples);
-    for (auto& m : means) {
-      double s = 0.0;
-      for (std::size_t i = 0; i < n; ++i)
-        s += d[static_cast<std::size_t>(((rng() >> 32) * static_cast<std::uint64_t>(n)) >> 32)];
-      m = s / static_cast<double>(n);
-    }
-    std::sort(means.begin(), means.end());
-    p.ci_low = means[resamples / 40];
-    p.ci_high = means[resamples - 1 - resamples / 40];
+    p.mean_diff = sum / static_cast<double>(d.size());
+    std::tie(p.ci_low, p.ci_high) = bootstrap_mean_ci(d);
     out.push_back(p);
   }
   return out;

@@ -22,7 +22,8 @@ namespace {
 constexpr int zlib_level = 1;
 
 struct PngJob {
-  std::FILE* file = nullptr;
+  std::FILE* file = nullptr;     ///< the destination, or
+  std::string* bytes = nullptr;  ///< the in-memory one (encode_png)
   const Image* image = nullptr;
   unsigned char* row = nullptr;  ///< width * 4 bytes
   bool alpha = false;
@@ -40,12 +41,20 @@ struct PngJob {
   png_longjmp(png, 1);
 }
 void on_warning(png_structp, png_const_charp) {}
+void append(png_structp png, png_bytep data, png_size_t n) {
+  auto* job = static_cast<PngJob*>(png_get_io_ptr(png));
+  job->bytes->append(reinterpret_cast<const char*>(data), n);
+}
+void flush(png_structp) {}
 
 /// Only trivially destructible locals here: a libpng error longjmps out of this frame.
 bool encode(png_structp png, png_infop info, PngJob& job) {
   if (setjmp(png_jmpbuf(png))) return false;
   const Image& img = *job.image;
-  png_init_io(png, job.file);
+  if (job.file)
+    png_init_io(png, job.file);
+  else
+    png_set_write_fn(png, &job, append, flush);
   png_set_compression_level(png, zlib_level);
   png_set_filter(png, 0, PNG_FILTER_NONE);
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
@@ -84,18 +93,44 @@ bool opaque(const Image& img) {
   return true;
 }
 
+/// Empty when the image's dimensions agree with its buffer, else what is wrong.
+std::string inconsistency(const Image& image) {
+  if (image.width > 0 && image.height > 0 && image.stride >= 4 * image.width &&
+      image.data.size() >=
+          static_cast<std::size_t>(image.stride) * static_cast<std::size_t>(image.height))
+    return {};
+  return "image " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+         ", stride " + std::to_string(image.stride) + ", " + std::to_string(image.data.size()) +
+         " bytes is inconsistent";
+}
+
 }  // namespace
+
+Result<std::string> encode_png(const Image& image) {
+  if (const auto bad = inconsistency(image); !bad.empty())
+    return make_error(Errc::invalid_input, "encode_png: " + bad);
+  std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 4);
+  std::string bytes;
+  PngJob job;
+  job.bytes = &bytes;
+  job.image = &image;
+  job.row = row.data();
+  job.alpha = !opaque(image);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &job, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  const bool written = png && info && encode(png, info, job);
+  png_destroy_write_struct(png ? &png : nullptr, info ? &info : nullptr);
+  if (!written)
+    return make_error(Errc::internal, std::string("encode_png: ") +
+                                          (job.message[0] ? job.message
+                                                          : "libpng could not be initialised"));
+  return bytes;
+}
 
 Result<void> write_png(const Image& image, const std::filesystem::path& file) {
   if (file.empty()) return make_error(Errc::invalid_input, "write_png: empty file name");
-  if (image.width <= 0 || image.height <= 0 || image.stride < 4 * image.width ||
-      image.data.size() <
-          static_cast<std::size_t>(image.stride) * static_cast<std::size_t>(image.height))
-    return make_error(Errc::invalid_input,
-                      "write_png '" + file.string() + "': image " + std::to_string(image.width) +
-                          " x " + std::to_string(image.height) + ", stride " +
-                          std::to_string(image.stride) + ", " + std::to_string(image.data.size()) +
-                          " bytes is inconsistent");
+  if (const auto bad = inconsistency(image); !bad.empty())
+    return make_error(Errc::invalid_input, "write_png '" + file.string() + "': " + bad);
   std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * 4);
   PngJob job;
   job.image = &image;

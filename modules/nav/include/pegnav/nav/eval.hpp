@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pegnav/nav/episode.hpp"
@@ -128,6 +130,11 @@ struct PairedSpl {
   double ci_low = 0.0, ci_high = 0.0;
   std::size_t better = 0, worse = 0;  ///< episodes where the first is ahead / behind (> 1e-9)
 };
+
+/// 95 % bootstrap interval of the mean of `values`: 10000 resamples with replacement
+/// (mt19937_64 seeded 0 and an integer mapping of its own, so the same on every standard
+/// library), the 2.5th and 97.5th percentiles of the resampled means; (0, 0) when empty.
+std::pair<double, double> bootstrap_mean_ci(std::span<const double> values);
 
 /// One `PairedSpl` per policy after the first (in the order of `results`); empty for one policy.
 std::vector<PairedSpl> paired_spl(const std::vector<EpisodeResult>& results);

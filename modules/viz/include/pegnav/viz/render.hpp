@@ -161,6 +161,9 @@ Result<void> render_png(const Scene& scene, const std::filesystem::path& file,
 /// Writes an already rendered image as PNG.
 Result<void> write_png(const Image& image, const std::filesystem::path& file);
 
+/// The PNG file of an already rendered image, as bytes (e.g. to inline it in a page).
+Result<std::string> encode_png(const Image& image);
+
 /// Frame sequences (one frame per decision): `add` writes dir/prefix_000000.png,
 /// dir/prefix_000001.png, ... creating `dir` on the first frame. Frames of scenes with the
 /// same grids have the same size, so the sequence can be encoded as a video
