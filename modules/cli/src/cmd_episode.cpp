@@ -82,13 +82,11 @@ int run_command(const Common& common, const RunOpts& o) {
   EpisodeRecording rec;
   std::optional<FrameWriter> frames;
   std::optional<Error> frame_error;
-  std::vector<Point2> frame_trail;
   if (o.frames) {
     frames.emplace(fs::path(o.out) / "frames", "frame");
     rec.on_decision = [&](const DecisionView& v) {
       if (frame_error) return;
-      frame_trail.clear();
-      for (const auto& s : v.trajectory) frame_trail.push_back(s.pose.position());
+      const auto frame_trail = trajectory_positions(v.trajectory);
       Scene scene;
       scene.ground_truth = &scenario->ground_truth;
       scene.belief = v.belief;
@@ -110,9 +108,7 @@ int run_command(const Common& common, const RunOpts& o) {
   const fs::path out = o.out;
   if (auto w = write_episode_json(r, out / "episode.json"); !w) return fail(w.error());
   if (auto w = write_trajectory_csv(r, out / "trajectory.csv"); !w) return fail(w.error());
-  std::vector<Point2> trail;
-  trail.reserve(r.trajectory.size());
-  for (const auto& s : r.trajectory) trail.push_back(s.pose.position());
+  const auto trail = trajectory_positions(r.trajectory);
   Scene scene;
   scene.ground_truth = &scenario->ground_truth;
   scene.belief = &rec.belief;

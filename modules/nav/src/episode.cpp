@@ -228,6 +228,13 @@ LaserScan simulated_laser_scan(const Scan& scan, double range_max, std::vector<f
   return s;
 }
 
+std::vector<Point2> trajectory_positions(std::span<const TrajectorySample> samples) {
+  std::vector<Point2> out;
+  out.reserve(samples.size());
+  for (const auto& s : samples) out.push_back(s.pose.position());
+  return out;
+}
+
 double spl(bool success, double shortest, double travelled) {
   if (!success || shortest <= 0.0) return success ? 1.0 : 0.0;
   return shortest / std::max(travelled, shortest);

@@ -74,9 +74,7 @@ Result<std::vector<ReportThumbnail>> render_thumbnails(const EvalOptions& option
     // Compared as printed: the rows read back from episodes.csv are rounded as written there.
     if (row != results.end() && figures(*row) != figures(r))
       t.caption += " (re-run for the picture; episodes.csv has " + figures(*row) + ")";
-    std::vector<Point2> trail;
-    trail.reserve(r.trajectory.size());
-    for (const auto& s : r.trajectory) trail.push_back(s.pose.position());
+    const auto trail = trajectory_positions(r.trajectory);
     Scene scene;
     scene.ground_truth = &scenario->ground_truth;
     scene.belief = &rec.belief;

@@ -84,6 +84,9 @@ struct EpisodeRecording {
 EpisodeResult run_episode(Pipeline& pipeline, const Scenario& scenario, std::uint64_t seed,
                           EpisodeRecording* recording = nullptr);
 
+/// The positions of a trajectory's samples, in order (what a picture draws).
+std::vector<Point2> trajectory_positions(std::span<const TrajectorySample> samples);
+
 /// SPL of one episode (Anderson et al. 2018): S * l / max(p, l).
 double spl(bool success, double shortest, double travelled);
 
