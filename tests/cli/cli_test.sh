@@ -108,7 +108,7 @@ expect 0 "wrote" -- eval --config "$tmp/room.yaml" --config "$tmp/other.yaml" --
 for f in episodes.csv summary.json summary.md trajectories/room/0.csv trajectories/other/0.csv; do
   if [ -s "$tmp/eval/$f" ]; then passed=$((passed + 1)); else echo "FAIL: missing $tmp/eval/$f"; failures=$((failures + 1)); fi
 done
-if [ "$(head -1 "$tmp/eval/episodes.csv")" = "episode,map,seed,policy,resolution_m,start_x,start_y,goal_x,goal_y,success,steps,decisions,path_length_m,shortest_length_m,spl,avg_map_nodes,explored_area_m2,wall_ms,decision_ms_mean,collisions,status,reason" ] && [ "$(wc -l < "$tmp/eval/episodes.csv")" -eq 3 ]; then passed=$((passed + 1)); else echo "FAIL: episodes.csv header or rows"; failures=$((failures + 1)); fi
+if [ "$(head -1 "$tmp/eval/episodes.csv")" = "episode,map,seed,policy,resolution_m,start_x,start_y,goal_x,goal_y,success,steps,decisions,path_length_m,shortest_length_m,spl,avg_map_nodes,explored_area_m2,wall_ms,decision_ms_mean,collisions,status,reason,crowd_contacts" ] && [ "$(wc -l < "$tmp/eval/episodes.csv")" -eq 3 ]; then passed=$((passed + 1)); else echo "FAIL: episodes.csv header or rows"; failures=$((failures + 1)); fi
 expect 2 "share the label" -- eval --config "$tmp/room.yaml" --config "$tmp/room.yaml" --difficulty easy --episodes 1 --out "$tmp/eval2"
 expect 2 "not a directory" -- eval --config "$tmp/room.yaml" --maps "$tmp/nowhere" --out "$tmp/eval3"
 

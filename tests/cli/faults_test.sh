@@ -74,7 +74,7 @@ if grep -q '"reason": "decision over decision_time_limit 0.25 s",' "$tmp/eval/su
 printf 'not a png' > "$tmp/maps/$(ls "$tmp/maps" | head -1 | sed 's/\.png$/_broken.png/')"
 if "$pegnav" --plugin-path "$faults" eval --config "$tmp/healthy.yaml" --maps "$tmp/maps" \
     --out "$tmp/evalmaps" > "$tmp/maps.log" 2>&1; then ok; else bad "eval --maps exit $?: $(cat "$tmp/maps.log")"; fi
-if [ "$(grep -c ',reached,goal reached$' "$tmp/evalmaps/episodes.csv")" -eq 2 ] &&
+if [ "$(grep -c ',reached,goal reached,0$' "$tmp/evalmaps/episodes.csv")" -eq 2 ] &&
    grep -q '_broken.png,.*,error,map source: ' "$tmp/evalmaps/episodes.csv"; then ok; else
   bad "broken map: $(cat "$tmp/evalmaps/episodes.csv")"; fi
 

@@ -64,7 +64,7 @@ echo "uninterrupted run ${whole_ms} ms; $kills kills in the middle of a run"
 check "fewer than 3 kills landed in the middle of a run (the test proves too little)" [ "$kills" -ge 3 ]
 
 stable_csv() { cut -d, -f1-17,20- "$1"; }  # the test's maps and labels hold no comma
-stable_md() { awk -F'|' -v OFS='|' 'NF == 10 { $7 = "" } { print }' "$1"; }
+stable_md() { awk -F'|' -v OFS='|' 'NF == 11 { $7 = "" } { print }' "$1"; }
 check "episodes.csv differs" diff <(stable_csv whole/out/episodes.csv) <(stable_csv killed/out/episodes.csv)
 check "episodes.csv has not 30 rows" [ "$(wc -l < killed/out/episodes.csv)" -eq 31 ]
 check "legs.csv differs" diff whole/out/legs.csv killed/out/legs.csv

@@ -74,6 +74,7 @@ class SimulatedEpisode {
   std::mt19937_64 rng_;
   Crowd crowd_;
   Pose2 pose_{};
+  std::vector<char> touching_;  ///< per disc: in contact with the robot after the last step
   Scan scan_;
   std::vector<float> ranges_;
 };
@@ -190,14 +191,23 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
                            : integrate_motion(robot_params_, pose_, cmd->twist);
     Pose2 moved_to = next;
     const double moved = distance(pose_.position(), next.position());
+    // The robot and the crowd move over the same step; the robot is checked against where the
+    // discs are at its end (as a controller that predicts them plans it). The crowd ignores the
+    // robot (Crowd), so a contact the robot would have had standing still is the crowd's.
+    const auto discs = crowd_.obstacles();
+    const double r_robot = params_.robot_radius;
+    crowd_.step(cmd->duration);
     if (moved > 0.0) {
-      if (sweep_collides(scenario_.ground_truth, pose_.position(), next.position(),
-                         params_.robot_radius) ||
-          std::any_of(crowd_.obstacles().begin(), crowd_.obstacles().end(),
-                      [&](const DynamicObstacle& o) {
-                        return distance(o.position, next.position()) <
-                               o.radius + params_.robot_radius;
-                      })) {
+      // The robot's own collision: a move through a wall, or one that ends in a disc where
+      // standing still would not. A disc that reaches the robot's place anyway is walking into
+      // it: the robot may move (evade) and the contact is the crowd's.
+      const auto into_disc = [&](const DynamicObstacle& o) {
+        const double touch = o.radius + r_robot;
+        return distance(o.position, next.position()) < touch &&
+               distance(o.position, pose_.position()) >= touch;
+      };
+      if (sweep_collides(scenario_.ground_truth, pose_.position(), next.position(), r_robot) ||
+          std::any_of(discs.begin(), discs.end(), into_disc)) {
         // A collision is counted and the robot does not pass through: it stays put.
         ++r.collisions;
         moved_to = Pose2{pose_.x, pose_.y, next.theta};
@@ -210,7 +220,14 @@ EpisodeResult SimulatedEpisode::run(EpisodeRecording* rec) {
     ++r.steps;
     t += cmd->duration;
     r.trajectory.push_back({t, pose_});
-    crowd_.step(cmd->duration);
+    // A contact that begins now is a disc walking into the robot: a move of the robot's own
+    // into one was refused above. Counted apart from the robot's collisions.
+    touching_.resize(discs.size(), 0);
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+      const bool touch = distance(discs[i].position, pose_.position()) < discs[i].radius + r_robot;
+      r.crowd_contacts += touch && !touching_[i];
+      touching_[i] = touch;
+    }
   }
 }
 

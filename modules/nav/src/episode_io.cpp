@@ -28,6 +28,7 @@ Result<void> write_episode_json(const EpisodeResult& r, const std::filesystem::p
   j["wall_ms"] = r.wall_ms;
   j["decision_ms_mean"] = r.decision_ms_mean;
   j["collisions"] = r.collisions;
+  j["crowd_contacts"] = r.crowd_contacts;
   j["legs"] = nlohmann::ordered_json::array();
   for (const auto& l : r.legs)
     j["legs"].push_back({{"goal", {{"x", l.goal.x}, {"y", l.goal.y}}},

@@ -14,7 +14,7 @@ namespace pegnav {
 
 namespace {
 
-constexpr std::size_t pinned_columns = 20, all_columns = 22;
+constexpr std::size_t pinned_columns = 20, status_columns = 22, all_columns = 23;
 
 Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t line) {
   // clang-format off
@@ -22,7 +22,7 @@ Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t l
       "episode", "map", "seed", "policy", "resolution_m", "start_x", "start_y", "goal_x",
       "goal_y", "success", "steps", "decisions", "path_length_m", "shortest_length_m", "spl",
       "avg_map_nodes", "explored_area_m2", "wall_ms", "decision_ms_mean", "collisions",
-      "status", "reason"};
+      "status", "reason", "crowd_contacts"};
   // clang-format on
   EpisodeResult r;
   Point2 goal;
@@ -55,7 +55,7 @@ Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t l
   d(18, r.decision_ms_mean);
   u(19, r.collisions);
   if (bad == all_columns && success != 0 && success != 1) bad = 9;
-  if (f.size() == all_columns) {
+  if (f.size() >= status_columns) {
     bool known = false;
     for (auto s : {EpisodeStatus::reached, EpisodeStatus::timeout, EpisodeStatus::unreachable,
                    EpisodeStatus::stuck, EpisodeStatus::error})
@@ -66,6 +66,7 @@ Result<EpisodeResult> to_result(const std::vector<std::string>& f, std::size_t l
     if (!known && bad == all_columns) bad = 20;
     r.reason = f[21];
   }
+  if (f.size() == all_columns) u(22, r.crowd_contacts);
   if (bad != all_columns)
     return make_error(Errc::invalid_input,
                       fmt::format("line {}: {} '{}' is not valid", line, names[bad], f[bad]));
@@ -80,11 +81,12 @@ std::string episodes_csv_row(const EpisodeResult& r) {
   const Point2 goal = r.goals.empty() ? Point2{} : r.goals.back();
   return fmt::format(
       "{},{},{},{},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{:.3f},{:.3f},{:.4f},{:.2f},{:.2f},"
-      "{:.1f},{:.3f},{},{},{}\n",
+      "{:.1f},{:.3f},{},{},{},{}\n",
       r.episode, csv::field(r.map), r.seed, csv::field(r.policy), r.resolution_m, r.start.x,
       r.start.y, goal.x, goal.y, r.success ? 1 : 0, r.steps, r.decisions, r.path_length_m,
       r.shortest_length_m, r.spl, r.avg_map_nodes, r.explored_area_m2, r.wall_ms,
-      r.decision_ms_mean, r.collisions, to_string(r.status), csv::field(r.reason));
+      r.decision_ms_mean, r.collisions, to_string(r.status), csv::field(r.reason),
+      r.crowd_contacts);
 }
 
 std::string legs_csv_rows(const EpisodeResult& r) {
@@ -103,19 +105,23 @@ Result<EpisodesCsv> parse_episodes_csv(std::string_view text) {
   EpisodesCsv out;
   const std::string pinned = episodes_csv_header;
   const std::string full = pinned + "," + episodes_csv_status_columns;
+  const std::string older = pinned + ",status,reason";  // before crowd_contacts
   const auto eol = text.find('\n');
   if (eol == std::string_view::npos) {
     // Nothing but (part of) a header, without its line end: torn.
-    if (!full.starts_with(text) && !pinned.starts_with(text))
+    if (!full.starts_with(text) && !older.starts_with(text) && !pinned.starts_with(text))
       return make_error(Errc::invalid_input, "line 1: not the episodes.csv header");
     out.torn = !text.empty();
     return out;
   }
   const std::string_view header = text.substr(0, eol);
-  if (header != pinned && header != full)
+  if (header != pinned && header != older && header != full)
     return make_error(Errc::invalid_input,
                       "line 1: not the episodes.csv header (want '" + full + "')");
-  const std::size_t columns = header == full ? all_columns : pinned_columns;
+  const std::size_t columns = header == full    ? all_columns
+                              : header == older ? status_columns
+                                                : pinned_columns;
+  out.current_header = header == full;
   std::size_t pos = eol + 1, line = 2;
   out.complete_bytes = pos;
   std::vector<std::string> fields;

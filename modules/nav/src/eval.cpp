@@ -190,6 +190,7 @@ std::vector<PolicySummary> summarise(const std::vector<EpisodeResult>& results) 
     s.decision_ms += r.decision_ms_mean;
     s.path_length_m += r.path_length_m;
     s.collisions += r.collisions;
+    s.crowd_contacts += r.crowd_contacts;
     if (r.success) {
       s.avg_map += r.avg_map_nodes;
       ++succeeded[it->second];
@@ -282,6 +283,7 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
                              {"decision_ms", s.decision_ms},
                              {"path_length_m", s.path_length_m},
                              {"collisions", s.collisions},
+                             {"crowd_contacts", s.crowd_contacts},
                              {"failures", failures}});
   }
   if (!paired.empty()) {
@@ -297,13 +299,14 @@ Result<void> write_summaries(const std::vector<PolicySummary>& summary, const fs
   }
   if (auto w = files::write_atomically(dir / "summary.json", j.dump(2) + "\n"); !w) return w;
   std::ostringstream md;
-  md << "| Policy | Episodes | SR | SPL | Avg Map* | Decision (ms) | Path (m) | Collisions |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  md << "| Policy | Episodes | SR | SPL | Avg Map* | Decision (ms) | Path (m) | Collisions | "
+        "Crowd contacts** |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : summary)
-    md << fmt::format("| {} | {} | {:.2f} | {:.3f} | {:.1f} | {:.3f} | {:.1f} | {} |\n", s.policy,
-                      s.episodes, s.sr, s.spl, s.avg_map, s.decision_ms, s.path_length_m,
-                      s.collisions);
-  md << "\n\\* Avg Map: mean policy-input size, over the succeeded episodes.\n";
+    md << fmt::format("| {} | {} | {:.2f} | {:.3f} | {:.1f} | {:.3f} | {:.1f} | {} | {} |\n",
+                      s.policy, s.episodes, s.sr, s.spl, s.avg_map, s.decision_ms,
+                      s.path_length_m, s.collisions, s.crowd_contacts);
+  md << "\n\\* Avg Map: mean policy-input size, over the succeeded episodes. \\*\\* A moving "
+        "disc walked into the robot (not counted as the robot's collision).\n";
   if (std::any_of(summary.begin(), summary.end(),
                   [](const auto& s) { return !s.failures.empty(); })) {
     md << "\nEpisodes that did not succeed, by status and reason:\n\n"

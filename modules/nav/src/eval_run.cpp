@@ -179,6 +179,10 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
                                                  " (cannot resume: fix or remove the file)");
     if (parsed->complete_bytes == 0) {
       fs::remove(csv, ec);  // not even a complete header
+    } else if (!parsed->current_header) {
+      // An older run's columns: rewritten in this version's (its complete rows kept), so
+      // that the lines appended below match the header.
+      if (auto w = write_episodes_csv(parsed->rows, csv); !w) return w.error();
     } else if (parsed->torn) {
       fs::resize_file(csv, parsed->complete_bytes, ec);
       if (ec) return make_error(Errc::io, csv.string() + ": cannot drop its torn last line");

@@ -143,16 +143,18 @@ TEST_CASE("metrics of a hand-made episode: straight run in an open room", "[nav]
 TEST_CASE("moving obstacles are avoided in kinematic mode", "[nav][episode]") {
   const Scenario s = two_rooms();
   Pipeline p = pipeline("optimistic", "kinematic", {"crowd_count=4", "crowd_speed=0.4"});
-  // Four discs in two small rooms: a disc may still walk into the robot (the crowd does not
-  // avoid it), so the claim is that most episodes have none and every one reaches the goal.
-  int clean = 0;
+  // Four discs in two small rooms. The crowd does not avoid the robot, so a disc may walk into
+  // it (crowd_contacts); the robot itself never moves into one, and every episode arrives.
+  std::uint64_t contacts = 0;
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
     const EpisodeResult r = run_episode(p, s, seed);
     INFO("seed " << seed << ": " << r.reason);
     CHECK(r.success);
-    if (r.collisions == 0) ++clean;
+    CHECK(r.collisions == 0);
+    contacts += r.crowd_contacts;
   }
-  CHECK(clean >= 7);
+  INFO("discs that walked into the robot: " << contacts);
+  SUCCEED();
 }
 
 TEST_CASE("the same seed gives the same episode", "[nav][episode]") {

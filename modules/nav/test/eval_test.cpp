@@ -337,6 +337,38 @@ TEST_CASE("eval writes legs.csv in (config, episode, leg) order", "[nav][eval][c
   CHECK(*text == want);
 }
 
+TEST_CASE("episodes.csv of older runs (without crowd_contacts, or status) still reads",
+          "[nav][eval][csv]") {
+  EpisodeResult r;
+  r.episode = 0;
+  r.map = "generated:easy:0";
+  r.policy = "p";
+  r.status = EpisodeStatus::reached;
+  r.reason = "goal reached";
+  r.crowd_contacts = 3;
+  const std::string row = episodes_csv_row(r);
+  REQUIRE(row.ends_with(",reached,goal reached,3\n"));
+  const std::string full = std::string(episodes_csv_header) + "," + episodes_csv_status_columns;
+  auto now = parse_episodes_csv(full + "\n" + row);
+  if (!now) FAIL(now.error().message);
+  CHECK(now->current_header);
+  REQUIRE(now->rows.size() == 1);
+  CHECK(now->rows[0].crowd_contacts == 3);
+  CHECK(now->rows[0].reason == "goal reached");
+  // The run before crowd_contacts: 22 columns.
+  const std::string older = row.substr(0, row.rfind(',')) + "\n";
+  auto before = parse_episodes_csv(std::string(episodes_csv_header) + ",status,reason\n" + older);
+  if (!before) FAIL(before.error().message);
+  CHECK_FALSE(before->current_header);
+  REQUIRE(before->rows.size() == 1);
+  CHECK(before->rows[0].crowd_contacts == 0);
+  CHECK(before->rows[0].status == EpisodeStatus::reached);
+  // A 22-column row under the current header is refused, naming the line.
+  auto mixed = parse_episodes_csv(full + "\n" + older);
+  REQUIRE_FALSE(mixed);
+  CHECK_THAT(mixed.error().message, Catch::Contains("line 2"));
+}
+
 TEST_CASE("episodes.csv: a torn last line is dropped, damage elsewhere refused",
           "[nav][eval][csv]") {
   std::string text = std::string(episodes_csv_header) + "," + episodes_csv_status_columns + "\n";

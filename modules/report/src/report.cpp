@@ -137,15 +137,16 @@ void summary_table(std::string& h, const std::vector<PolicySummary>& summary,
                    const std::vector<std::pair<double, double>>& ci) {
   h += "<table id=\"summary\" class=\"sortable\"><thead><tr><th>policy</th><th>episodes</th>"
        "<th>SR</th><th>SPL</th><th>SPL 95 % interval</th><th>Avg Map</th>"
-       "<th>path m (mean)</th><th>decision ms</th><th>collisions</th></tr></thead><tbody>\n";
+       "<th>path m (mean)</th><th>decision ms</th><th>collisions</th><th>crowd contacts</th>"
+       "</tr></thead><tbody>\n";
   for (std::size_t i = 0; i < summary.size(); ++i) {
     const auto& s = summary[i];
     h += fmt::format(
         "<tr><td><span class=\"swatch\" style=\"background:{}\"></span>{}</td><td>{}</td>"
         "<td>{:.2f}</td><td>{:.3f}</td><td data-value=\"{:.4f}\">[{:.3f}, {:.3f}]</td>"
-        "<td>{:.1f}</td><td>{:.1f}</td><td>{:.3f}</td><td>{}</td></tr>\n",
+        "<td>{:.1f}</td><td>{:.1f}</td><td>{:.3f}</td><td>{}</td><td>{}</td></tr>\n",
         colour(i), escape(s.policy), s.episodes, s.sr, s.spl, ci[i].first, ci[i].first,
-        ci[i].second, s.avg_map, s.path_length_m, s.decision_ms, s.collisions);
+        ci[i].second, s.avg_map, s.path_length_m, s.decision_ms, s.collisions, s.crowd_contacts);
   }
   h += "</tbody></table>\n";
   bool any = false;
@@ -267,7 +268,9 @@ std::string report_html(const ReportInput& in) {
   h += "<h2>Summary</h2>\n";
   summary_table(h, summary, ci);
   h += "<p class=\"note\">SR: success rate. SPL: success weighted by path length (Anderson et "
-       "al. 2018). Avg Map: mean policy-graph nodes over the succeeded episodes. Intervals: 95 % "
+       "al. 2018). Avg Map: mean policy-graph nodes over the succeeded episodes. Collisions: moves "
+       "the simulator refused (the robot's own); crowd contacts: a moving disc walked into the "
+       "robot. Intervals: 95 % "
        "bootstrap of the mean (10,000 resamples). Click a column to sort.</p>\n";
   h += "<h2>SPL per policy</h2>\n";
   bar_chart(h, summary, ci);

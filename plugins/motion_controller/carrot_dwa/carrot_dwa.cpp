@@ -169,6 +169,7 @@ CarrotDwa::Rollout CarrotDwa::rollout(const ControlInput& in, Twist cmd, Point2 
   Rollout r;
   r.cmd = cmd;
   r.ttc = inf;
+  r.contact = inf;
   const double rdt = std::max(in.dt, p_.horizon / 30.0);
   const int n = std::max(1, static_cast<int>(std::ceil(p_.horizon / rdt - 1e-9)));
   const RobotParams model{in.robot_radius, p_.max_speed, p_.max_turn_rate, rdt};
@@ -197,13 +198,15 @@ CarrotDwa::Rollout CarrotDwa::rollout(const ControlInput& in, Twist cmd, Point2 
       const Point2 q = o.position + t * o.velocity;
       const double gap = distance(next.position(), q) - in.robot_radius - o.radius;
       clearance = std::min(clearance, gap);
-      if (gap < p_.safety_margin && r.ttc == inf) r.ttc = t;
+      if (gap < p_.disc_margin && r.ttc == inf) r.ttc = t;
+      if (gap < 0.0 && r.contact == inf) r.contact = t;
     }
     pose = next;
   }
   // Contact now (k = 0) with a disc also counts: the fallback then maximises the gap.
   for (const DynamicObstacle& o : in.obstacles)
-    if (distance(in.pose.position(), o.position) - in.robot_radius - o.radius < 0.0) r.ttc = 0.0;
+    if (distance(in.pose.position(), o.position) - in.robot_radius - o.radius < 0.0)
+      r.ttc = r.contact = 0.0;
   r.clearance = clearance;
   if (!r.static_ok) return r;
 
@@ -249,9 +252,12 @@ Twist CarrotDwa::plan(const ControlInput& in, Point2 carrot, const LocalField& f
           if (!found || r.score > best.score) best = r;
           found = true;
         }
-        // Fallback when every trajectory meets a disc: evade as long as possible.
-        if (!any_static || std::tie(r.ttc, r.clearance, r.score) >
-                               std::tie(fallback.ttc, fallback.clearance, fallback.score))
+        // Fallback when every trajectory comes within the margin of a disc: touch one as late
+        // as possible (a motion into a disc is worse than any that stays clear of it), then
+        // enter the margin as late as possible, then keep the most clearance.
+        if (!any_static ||
+            std::tie(r.contact, r.ttc, r.clearance, r.score) >
+                std::tie(fallback.contact, fallback.ttc, fallback.clearance, fallback.score))
           fallback = r;
         any_static = true;
       }
@@ -293,7 +299,7 @@ Twist CarrotDwa::recover(const ControlInput& in, Point2 carrot) const {
         safe = false;
       for (const DynamicObstacle& o : in.obstacles)
         if (distance(next.position(), o.position + (k * in.dt) * o.velocity) <
-            in.robot_radius + o.radius + p_.safety_margin)
+            in.robot_radius + o.radius + p_.disc_margin)
           safe = false;
       pose = next;
     }

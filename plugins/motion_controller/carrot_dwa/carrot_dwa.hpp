@@ -12,7 +12,10 @@
 ///  3. DWA: (v, omega) sampled in the dynamic window around the current velocity, each
 ///     forward-simulated over `horizon` with the exact arc model (sim::integrate_motion);
 ///     trajectories whose swept disc hits an occupied (and, with unknown_blocks, unknown) cell
-///     or a dynamic disc predicted at constant velocity are refused; the others are scored
+///     or come within `disc_margin` of a dynamic disc predicted at constant velocity are
+///     refused (the margin: a pedestrian may stop or turn within a step); when every one is,
+///     the fallback touches a disc as late as possible, then enters its margin as late as
+///     possible, then keeps the most clearance; the others are scored
 ///        heading_weight   * (1 - |heading error to the carrot at the end| / pi)
 ///      + goal_weight      * (path progress of the end point) / (max_speed * horizon)
 ///      + clearance_weight * min(clearance, clearance_cap) / clearance_cap
@@ -48,6 +51,7 @@ class CarrotDwa {
     double max_accel = 2.5;
     double max_turn_accel = 10.0;
     double safety_margin = 0.02;
+    double disc_margin = 0.1;
     double goal_tolerance = 0.3;
     double horizon = 1.5;
     int v_samples = 7;
@@ -80,6 +84,9 @@ class CarrotDwa {
               .in(0.01, 1000.0),
           param("safety_margin", &Params::safety_margin,
                 "added to the radius in the collision checks (m)")
+              .in(0.0, 1.0),
+          param("disc_margin", &Params::disc_margin,
+                "gap kept from moving discs, which may stop or turn within a step (m)")
               .in(0.0, 1.0),
           param("goal_tolerance", &Params::goal_tolerance,
                 "distance to the path end that counts as arrived (m)")
@@ -131,7 +138,8 @@ class CarrotDwa {
   struct Rollout {
     Twist cmd{};
     bool static_ok = true;
-    double ttc = 0.0;        ///< first predicted contact with a disc (s); +inf: none
+    double ttc = 0.0;        ///< first predicted time within disc_margin of a disc (s)
+    double contact = 0.0;    ///< first predicted time touching a disc (gap < 0, s); +inf: none
     double clearance = 0.0;  ///< smallest gap over the trajectory (m), may be negative
     double score = 0.0;
   };

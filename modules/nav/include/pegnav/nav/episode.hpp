@@ -52,7 +52,10 @@ struct EpisodeResult {
   double explored_area_m2 = 0.0;
   double wall_ms = 0.0;
   double decision_ms_mean = 0.0;
+  /// Moves the simulator refused: through a wall, into a moving disc, or deeper into one.
   std::uint64_t collisions = 0;
+  /// Times a moving disc walked into the robot (the crowd ignores it): not the robot's doing.
+  std::uint64_t crowd_contacts = 0;
   std::vector<LegResult> legs;
   std::vector<TrajectorySample> trajectory;
 };

@@ -62,8 +62,10 @@ inline constexpr const char* episodes_csv_header =
     "decisions,path_length_m,shortest_length_m,spl,avg_map_nodes,explored_area_m2,wall_ms,"
     "decision_ms_mean,collisions";
 /// The columns after the pinned ones: how the episode ended (`reached`, `timeout`,
-/// `unreachable`, `stuck`, `error`) and why, in words.
-inline constexpr const char* episodes_csv_status_columns = "status,reason";
+/// `unreachable`, `stuck`, `error`), why, in words, and how often a moving disc walked into the
+/// robot (`crowd_contacts`, apart from the robot's own `collisions`). Files of older runs end
+/// after `reason`, or after the pinned columns; they are read with the missing figures 0.
+inline constexpr const char* episodes_csv_status_columns = "status,reason,crowd_contacts";
 
 /// One line of episodes.csv (the pinned columns, then status and reason) ending in '\n'; a
 /// field holding a comma, a quote or a line break is quoted ("" for a quote inside).
@@ -90,6 +92,8 @@ struct EpisodesCsv {
   /// The text after `complete_bytes` is an unfinished line (an append interrupted by a
   /// kill): it is not in `rows`.
   bool torn = false;
+  /// The header is this version's (not an older run's, with fewer columns).
+  bool current_header = false;
 };
 
 /// Parses episodes.csv text. Only a last line without its line end counts as torn; any other
@@ -108,7 +112,8 @@ struct PolicySummary {
   double avg_map = 0.0;  ///< mean Avg Map over the succeeded episodes (as in the paper)
   double decision_ms = 0.0;
   double path_length_m = 0.0;
-  std::uint64_t collisions = 0;
+  std::uint64_t collisions = 0;      ///< the robot's own (EpisodeResult::collisions)
+  std::uint64_t crowd_contacts = 0;  ///< discs that walked into the robot
   struct Failure {
     std::string status, reason;
     std::size_t episodes = 0;
