@@ -1,8 +1,8 @@
 # report.html of `pegnav eval` (used by the cli only, so not installed).
 pegnav_add_module(report
   SOURCES src/report.cpp src/thumbnails.cpp
-  PUBLIC_DEPS pegnav::nav
-  PRIVATE_DEPS pegnav::viz fmt::fmt
+  PUBLIC_DEPS pegnav::nav pegnav::viz
+  PRIVATE_DEPS fmt::fmt
   INTERNAL)
 
 pegnav_add_tests(report_tests

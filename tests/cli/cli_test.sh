@@ -130,5 +130,15 @@ if [ -x "$(dirname "$pegnav")/pegnav-train" ]; then
   expect 2 "is not one of: greedy, stochastic" -- run --config "$tmp/learned.yaml" --set frontier_policy.selection=best --out "$tmp/l"
 fi
 
+# figure: one task, several configs, one picture.
+expect 0 "wrote $tmp/fig.png" -- figure --config "$tmp/base.yaml" --config "$tmp/base.yaml" \
+  --difficulty easy --seed 2 --side 200 --out "$tmp/fig.png"
+if [ "$(head -c 8 "$tmp/fig.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
+  passed=$((passed + 1)); else echo "FAIL: figure wrote no PNG"; failures=$((failures + 1)); fi
+expect 2 "--map or --difficulty is required" -- figure --config "$tmp/base.yaml" --out "$tmp/f.png"
+expect 2 "nope.yaml" -- figure --config "$tmp/nope.yaml" --difficulty easy --out "$tmp/f.png"
+expect 2 "cannot write PNG" -- figure --config "$tmp/base.yaml" --difficulty easy --side 100 \
+  --out "$tmp/no/such/dir/f.png"
+
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

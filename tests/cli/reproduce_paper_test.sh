@@ -11,7 +11,7 @@ trap 'rm -rf "$dir"' EXIT
 "$src/scripts/reproduce-paper" --quick --out "$dir/paper" --jobs 2 > "$dir/log" 2>&1 ||
   { cat "$dir/log"; echo "FAIL: reproduce-paper --quick exited non-zero"; exit 1; }
 fail=0
-for f in table1.md table2.md table3.md table4.md README.md; do
+for f in table1.md table2.md table3.md table4.md README.md fig4.png; do
   [ -s "$dir/paper/$f" ] || { echo "FAIL: no $f"; fail=1; }
 done
 # Rows per table: methods x 3 levels (Table I: 3, II: 4, III: 3, IV: 8 methods).

@@ -43,21 +43,26 @@ struct RunOpts {
   bool frames = false;  ///< --frames: one picture per decision in DIR/frames/
 };
 
-int run_command(const Common& common, const RunOpts& o) {
-  auto cfg = load_navigator_config(o.config, o.set);
-  if (!cfg) return fail(cfg.error());
-  // The map source follows the command line when it names one.
-  auto& ms = cfg->map_source;
-  if (!o.map.empty()) {
-    auto ext = fs::path(o.map).extension().string();
+/// The map source follows the command line when it names one: `map` (a ROS map_server YAML or
+/// a dungeon image) or a generated `difficulty`.
+void choose_map_source(NavigatorConfig& cfg, const std::string& map, const std::string& difficulty) {
+  auto& ms = cfg.map_source;
+  if (!map.empty()) {
+    auto ext = fs::path(map).extension().string();
     const std::string plugin = (ext == ".yaml" || ext == ".yml") ? "ros_map" : "dungeon_png";
     if (ms.plugin != plugin) ms.values.clear();
     ms.plugin = plugin;
-  } else if (!o.difficulty.empty()) {
+  } else if (!difficulty.empty()) {
     if (ms.plugin != "dungeon_generator") ms.values.clear();
     ms.plugin = "dungeon_generator";
-    ms.values["difficulty"] = ParamValue{o.difficulty, "", 0};
+    ms.values["difficulty"] = ParamValue{difficulty, "", 0};
   }
+}
+
+int run_command(const Common& common, const RunOpts& o) {
+  auto cfg = load_navigator_config(o.config, o.set);
+  if (!cfg) return fail(cfg.error());
+  choose_map_source(*cfg, o.map, o.difficulty);
   const Registry reg = load_registry(common);
   auto pipeline = compose(*cfg, reg);
   if (!pipeline) return fail(pipeline.error());
@@ -133,6 +138,51 @@ int run_command(const Common& common, const RunOpts& o) {
     return 1;
   }
   return r.success ? 0 : 1;
+}
+
+struct FigureOpts {
+  std::vector<std::string> configs, set;
+  std::string map, difficulty, out;
+  std::uint64_t seed = 0;
+  int columns = 0;  ///< 0: one row
+  int side = 480;   ///< longer side of each panel (px)
+};
+
+/// `pegnav figure`: one task, several configs, their episodes side by side in one picture (the
+/// paper's Fig. 4): per panel the ground truth, what that run explored, its trajectory.
+int figure_command(const Common& common, const FigureOpts& o) {
+  if (o.map.empty() && o.difficulty.empty())
+    return fail(make_error(Errc::invalid_input,
+                           "figure: --map or --difficulty is required (every panel must run the "
+                           "same task)"));
+  const Registry reg = load_registry(common);
+  std::vector<Image> panels;
+  for (const auto& file : o.configs) {
+    auto cfg = load_navigator_config(file, o.set);
+    if (!cfg) return fail(cfg.error());
+    choose_map_source(*cfg, o.map, o.difficulty);
+    auto pipeline = compose(*cfg, reg);
+    if (!pipeline) return fail(pipeline.error());
+    EpisodeRequest req;
+    req.seed = o.seed;
+    req.map_path = o.map;
+    auto scenario = pipeline->map_source->load(req);
+    if (!scenario) return fail(scenario.error());
+    EpisodeRecording rec;
+    const EpisodeResult r = run_episode(*pipeline, *scenario, o.seed, &rec);
+    auto image = draw_episode(*scenario, rec, r, o.side,
+                              fmt::format("{}: {}, path {:.1f} m, SPL {:.2f}", cfg->name,
+                                          to_string(r.status), r.path_length_m, r.spl));
+    if (!image) return fail(image.error());
+    panels.push_back(std::move(*image));
+    fmt::print("{}: {} ({}), path {:.1f} m, shortest {:.1f} m, SPL {:.3f}\n", cfg->name,
+               to_string(r.status), r.reason, r.path_length_m, r.shortest_length_m, r.spl);
+  }
+  auto picture = tile(panels, o.columns > 0 ? o.columns : static_cast<int>(panels.size()));
+  if (!picture) return fail(picture.error());
+  if (auto w = write_png(*picture, o.out); !w) return fail(w.error());
+  fmt::print("wrote {}\n", o.out);
+  return 0;
 }
 
 struct EvalCli {
@@ -222,20 +272,39 @@ int run_trainer(const Common& common, const std::vector<std::string>& args) {
   return 2;
 }
 
+/// --map | --difficulty and --seed: the one task of `run` and `figure`.
+void add_task_options(CLI::App& cmd, std::string& map, std::string& difficulty,
+                      std::uint64_t& seed) {
+  auto* m = cmd.add_option("--map", map, "map file: .yaml = ROS map_server map, image = dungeon map");
+  cmd.add_option("--difficulty", difficulty, "generated map level")
+      ->check(CLI::IsMember({"easy", "medium", "complex"}))
+      ->excludes(m);
+  cmd.add_option("--seed", seed, "episode seed (goal sampling, generator, noise)");
+}
+
 }  // namespace
 
 void add_episode_commands(CLI::App& app, Common& common, Action& action) {
+  {
+    auto o = std::make_shared<FigureOpts>();
+    auto* cmd = app.add_subcommand(
+        "figure", "run one task with several configs and draw their episodes side by side");
+    cmd->add_option("--config,-c", o->configs, "navigator YAML file (repeatable)")->required();
+    add_task_options(*cmd, o->map, o->difficulty, o->seed);
+    cmd->add_option("--set", o->set, "override a config key for every config");
+    cmd->add_option("--columns", o->columns, "panels per row (default: all in one row)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--side", o->side, "longer side of each panel in pixels (default 480)")
+        ->check(CLI::Range(64, 4096));
+    cmd->add_option("--out", o->out, "the PNG file to write")->required();
+    cmd->callback([&common, &action, o] { action = [&common, o] { return figure_command(common, *o); }; });
+  }
   {
     auto o = std::make_shared<RunOpts>();
     auto* cmd = app.add_subcommand("run", "run one episode and write episode.json, "
                                           "trajectory.csv and trajectory.png");
     cmd->add_option("--config,-c", o->config, "navigator YAML file")->required();
-    auto* map = cmd->add_option("--map", o->map,
-                                "map file: .yaml = ROS map_server map, image = dungeon map");
-    cmd->add_option("--difficulty", o->difficulty, "generated map level")
-        ->check(CLI::IsMember({"easy", "medium", "complex"}))
-        ->excludes(map);
-    cmd->add_option("--seed", o->seed, "episode seed (goal sampling, generator, noise)");
+    add_task_options(*cmd, o->map, o->difficulty, o->seed);
     cmd->add_option("--start", o->start, "start x,y (metres, map frame)");
     cmd->add_option("--goal", o->goals,
                     "goal x,y (metres, map frame); repeat for a multi-target task visited in order")

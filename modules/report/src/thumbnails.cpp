@@ -21,6 +21,24 @@ std::string figures(const EpisodeResult& r) {
 
 }  // namespace
 
+Result<Image> draw_episode(const Scenario& scenario, const EpisodeRecording& recording,
+                           const EpisodeResult& result, int side_px, std::string title) {
+  const auto trail = trajectory_positions(result.trajectory);
+  Scene scene;
+  scene.ground_truth = &scenario.ground_truth;
+  scene.belief = &recording.belief;
+  scene.trajectory = trail;
+  scene.start = scenario.start.position();
+  scene.goals = scenario.goals;
+  if (!result.trajectory.empty()) scene.robot = result.trajectory.back().pose;
+  scene.title = std::move(title);
+  RenderStyle style;
+  style.max_side_px = side_px;
+  style.draw_roadmap = false;
+  style.draw_policy_graph = false;
+  return render(scene, style);
+}
+
 Result<std::vector<ReportThumbnail>> render_thumbnails(const EvalOptions& options,
                                                        const Registry& registry,
                                                        const std::vector<EpisodeResult>& results,
@@ -71,22 +89,10 @@ Result<std::vector<ReportThumbnail>> render_thumbnails(const EvalOptions& option
       return ok();
     }
     t.caption += " - " + figures(r);
+    auto image = draw_episode(*scenario, rec, r, side_px);
     // Compared as printed: the rows read back from episodes.csv are rounded as written there.
     if (row != results.end() && figures(*row) != figures(r))
       t.caption += " (re-run for the picture; episodes.csv has " + figures(*row) + ")";
-    const auto trail = trajectory_positions(r.trajectory);
-    Scene scene;
-    scene.ground_truth = &scenario->ground_truth;
-    scene.belief = &rec.belief;
-    scene.trajectory = trail;
-    scene.start = scenario->start.position();
-    scene.goals = scenario->goals;
-    if (!r.trajectory.empty()) scene.robot = r.trajectory.back().pose;
-    RenderStyle style;
-    style.max_side_px = side_px;
-    style.draw_roadmap = false;
-    style.draw_policy_graph = false;
-    auto image = render(scene, style);
     if (!image) return std::move(image).error();
     auto png = encode_png(*image);
     if (!png) return std::move(png).error();

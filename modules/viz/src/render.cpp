@@ -762,6 +762,41 @@ Result<void> render_png(const Scene& scene, const std::filesystem::path& file,
   return write_png(*img, file);
 }
 
+Result<Image> tile(std::span<const Image> images, int columns, int gap_px) {
+  if (images.empty()) return invalid("tile: no images");
+  if (columns <= 0 || gap_px < 0)
+    return invalid("tile: columns must be > 0 and gap_px >= 0, got " + std::to_string(columns) +
+                   " and " + std::to_string(gap_px));
+  int cell_w = 0, cell_h = 0;
+  for (const Image& im : images) {
+    if (im.width <= 0 || im.height <= 0 || im.stride < 4 * im.width ||
+        im.data.size() < static_cast<std::size_t>(im.stride) * static_cast<std::size_t>(im.height))
+      return invalid("tile: an image's size and buffer disagree");
+    cell_w = std::max(cell_w, im.width);
+    cell_h = std::max(cell_h, im.height);
+  }
+  const int n = static_cast<int>(images.size());
+  const int cols = std::min(columns, n), rows = (n + cols - 1) / cols;
+  Image out;
+  out.width = cols * cell_w + (cols - 1) * gap_px;
+  out.height = rows * cell_h + (rows - 1) * gap_px;
+  if (out.width > 32767 || out.height > 32767)
+    return invalid("tile: " + std::to_string(out.width) + " x " + std::to_string(out.height) +
+                   " px is beyond the image size limit (32767)");
+  out.stride = 4 * out.width;
+  out.data.assign(static_cast<std::size_t>(out.stride) * static_cast<std::size_t>(out.height),
+                  0xff);  // opaque white
+  for (int i = 0; i < n; ++i) {
+    const Image& im = images[static_cast<std::size_t>(i)];
+    const int x0 = (i % cols) * (cell_w + gap_px), y0 = (i / cols) * (cell_h + gap_px);
+    for (int y = 0; y < im.height; ++y)
+      std::memcpy(out.data.data() + static_cast<std::size_t>(y0 + y) * out.stride + 4 * x0,
+                  im.data.data() + static_cast<std::size_t>(y) * im.stride,
+                  4 * static_cast<std::size_t>(im.width));
+  }
+  return out;
+}
+
 FrameWriter::FrameWriter(std::filesystem::path dir, std::string prefix, RenderStyle style)
     : dir_(std::move(dir)), prefix_(std::move(prefix)), style_(std::move(style)) {}
 

@@ -647,3 +647,33 @@ TEST_CASE("a robot standing on its goal hides neither marker", "[viz]") {
   // On the ring (1.3 r .. 1.9 r): the goal again.
   CHECK(near(img->pixel_at({5.0 + 1.6 * s.marker_radius_px * m_per_px, 5.0}), to8(s.goal)));
 }
+
+TEST_CASE("tile puts pictures side by side on white, row by row", "[viz]") {
+  auto solid = [](int w, int h, std::uint32_t argb) {
+    Image im;
+    im.width = w;
+    im.height = h;
+    im.stride = 4 * w;
+    im.data.resize(static_cast<std::size_t>(im.stride) * h);
+    for (std::size_t i = 0; i < im.data.size(); i += 4) std::memcpy(&im.data[i], &argb, 4);
+    return im;
+  };
+  const std::vector<Image> images{solid(10, 6, 0xffff0000u), solid(8, 8, 0xff00ff00u),
+                                  solid(4, 4, 0xff0000ffu)};
+  auto t = tile(images, 2, 3);
+  REQUIRE(t);
+  CHECK(t->width == 2 * 10 + 3);   // cells as large as the largest image
+  CHECK(t->height == 2 * 8 + 3);   // two rows
+  CHECK(t->pixel(0, 0) == Rgba8{255, 0, 0, 255});
+  CHECK(t->pixel(9, 5) == Rgba8{255, 0, 0, 255});
+  CHECK(t->pixel(9, 7) == Rgba8{255, 255, 255, 255});   // below the smaller first picture
+  CHECK(t->pixel(11, 0) == Rgba8{255, 255, 255, 255});  // the gap
+  CHECK(t->pixel(13, 7) == Rgba8{0, 255, 0, 255});
+  CHECK(t->pixel(0, 11) == Rgba8{0, 0, 255, 255});      // second row
+  CHECK(t->pixel(5, 11) == Rgba8{255, 255, 255, 255});
+  CHECK_FALSE(tile({}, 2));
+  CHECK_FALSE(tile(images, 0));
+  Image broken = images[0];
+  broken.data.resize(3);
+  CHECK_FALSE(tile(std::vector<Image>{broken}, 1));
+}

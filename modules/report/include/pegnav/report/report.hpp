@@ -12,6 +12,7 @@
 #include "pegnav/core/result.hpp"
 #include "pegnav/nav/eval.hpp"
 #include "pegnav/plugin/registry.hpp"
+#include "pegnav/viz/render.hpp"
 
 namespace pegnav {
 
@@ -45,6 +46,12 @@ struct EpisodeRef {
 };
 std::vector<EpisodeRef> worst_episodes(const std::vector<EpisodeResult>& results,
                                        std::size_t per_policy);
+
+/// One episode as a picture (report.html's thumbnails, `pegnav figure`'s panels): the ground
+/// truth, what the run explored (`recording`'s belief), its trajectory, start, goals and final
+/// pose, `title` in the corner; longer side `side_px`.
+Result<Image> draw_episode(const Scenario& scenario, const EpisodeRecording& recording,
+                           const EpisodeResult& result, int side_px, std::string title = {});
 
 /// Runs the episodes `which` of the evaluation `options` again (each is deterministic: the
 /// same task, seed and config give the same trajectory) on `jobs` threads and draws each as

@@ -164,6 +164,12 @@ Result<void> write_png(const Image& image, const std::filesystem::path& file);
 /// The PNG file of an already rendered image, as bytes (e.g. to inline it in a page).
 Result<std::string> encode_png(const Image& image);
 
+/// Pictures side by side (the paper's Fig. 4: one map, several methods): `images` row by row
+/// in a grid of `columns`, each cell the size of the largest image, `gap_px` of white between.
+/// The result has no viewport (its `view` is meaningless). Fails for no image, columns <= 0,
+/// an inconsistent image or a result beyond cairo's 32767 px.
+Result<Image> tile(std::span<const Image> images, int columns, int gap_px = 8);
+
 /// Frame sequences (one frame per decision): `add` writes dir/prefix_000000.png,
 /// dir/prefix_000001.png, ... creating `dir` on the first frame. Frames of scenes with the
 /// same grids have the same size, so the sequence can be encoded as a video
