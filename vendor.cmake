@@ -148,3 +148,22 @@ foreach(_t Eigen3::Eigen fmt::fmt range-v3::range-v3 yaml-cpp CLI11::CLI11 nlohm
     endif()
   endif()
 endforeach()
+
+# MPI (optional): `pegnav eval --mpi` spreads an evaluation over the ranks of an MPI job
+# (modules/mpi). Debian's Open MPI: libopenmpi-dev (headers, libmpi) and openmpi-bin (mpirun).
+option(PEGNAV_WITH_MPI "Build pegnav eval --mpi (modules/mpi) when MPI is found" ON)
+set(PEGNAV_MPI_FOUND OFF)
+if(PEGNAV_WITH_MPI)
+  find_package(MPI QUIET COMPONENTS C)
+  find_program(PEGNAV_MPIRUN NAMES mpirun mpiexec)
+  if(MPI_C_FOUND)
+    set(PEGNAV_MPI_FOUND ON)
+    if(NOT PEGNAV_MPIRUN)
+      message(STATUS "pegnav: mpirun not found, the --mpi tests are not registered. Install it "
+                     "with: apt-get install openmpi-bin")
+    endif()
+  else()
+    message(STATUS "pegnav: MPI not found, pegnav eval --mpi runs as one process. Install it with: "
+                   "apt-get install libopenmpi-dev openmpi-bin (or run scripts/deps)")
+  endif()
+endif()

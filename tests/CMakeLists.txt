@@ -39,6 +39,14 @@ else()
   message(STATUS "pegnav: chromium not found, the report's browser test is not registered. "
                  "Install it with: apt-get install chromium (or run scripts/deps)")
 endif()
+# pegnav eval --mpi under a real mpirun (Open MPI, shared memory on this machine).
+if(TARGET pegnav_mpi AND PEGNAV_MPIRUN)
+  add_test(NAME cli:eval_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_eval_test.sh $<TARGET_FILE:pegnav>
+                   ${PEGNAV_MPIRUN})
+  set_tests_properties(cli:eval_mpi PROPERTIES
+    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
+endif()
 # scripts/reproduce-paper --quick (the learned rows need the LibTorch build).
 if(TARGET pegnav-train)
   add_test(NAME scripts:reproduce_paper_quick

@@ -13,6 +13,9 @@
 #include "pegnav/nav/episode.hpp"
 #include "pegnav/nav/eval.hpp"
 #include "pegnav/report/report.hpp"
+#ifdef PEGNAV_WITH_MPI
+#include "pegnav/mpi/mpi_eval.hpp"
+#endif
 #include "pegnav/viz/render.hpp"
 
 namespace pegnav::cli {
@@ -192,6 +195,7 @@ struct EvalCli {
   int episodes = 0, jobs = 0, limit = 0, offset = 0;
   bool trajectories = false;
   bool resume = false;  ///< --resume: continue the run in --out
+  bool mpi = false;     ///< --mpi: the episodes spread over the ranks of an MPI job
   int report_pictures = 2;  ///< --report-pictures: worst episodes drawn per policy
 };
 
@@ -217,12 +221,36 @@ int eval_command(const Common& common, const EvalCli& c, const std::string& cmdl
                                                         o.configs[i].stem().string() + "'"));
   const Registry reg = load_registry(common);
   const fs::path out = c.out;
-  // The command recorded in summary.* is the run's, with or without --resume.
+  // The command recorded in summary.* is the run's, with or without --resume or --mpi.
   std::string command = cmdline + " ";
-  for (std::size_t at; (at = command.find(" --resume ")) != std::string::npos;)
-    command.erase(at, 9);
+  for (const std::string flag : {" --resume ", " --mpi "})
+    for (std::size_t at; (at = command.find(flag)) != std::string::npos;)
+      command.erase(at, flag.size() - 1);
   command.pop_back();
-  auto results = run_eval_in(o, reg, out, {command, c.resume, c.trajectories});
+  const EvalRunOptions run{command, c.resume, c.trajectories, {}};
+  Result<std::vector<EpisodeResult>> results = std::vector<EpisodeResult>{};
+  bool mpi = false;
+  if (c.mpi) {
+#ifdef PEGNAV_WITH_MPI
+    mpi = mpi::launched();
+    if (!mpi)
+      log::note("--mpi: not started by an MPI launcher (mpirun, mpiexec, srun): running as one "
+                "rank");
+#else
+    log::note("--mpi: this pegnav was built without MPI (apt-get install libopenmpi-dev "
+              "openmpi-bin, then configure again): running as one rank");
+#endif
+  }
+  if (mpi) {
+#ifdef PEGNAV_WITH_MPI
+    auto outcome = mpi::run_eval(o, reg, out, run);
+    if (!outcome) return fail(outcome.error());
+    if (!outcome->writes) return 0;  // rank 0 writes and reports
+    results = std::move(outcome->results);
+#endif
+  } else {
+    results = run_eval_in(o, reg, out, run);
+  }
   if (!results) return fail(results.error());
   // report.html: pictures first (re-running the worst episodes), then the page. Without its
   // pictures the page is still written, and says so.
@@ -339,6 +367,9 @@ void add_episode_commands(CLI::App& app, Common& common, Action& action) {
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--trajectories", o->trajectories,
                   "also write trajectories/<policy>/<episode>.csv");
+    cmd->add_flag("--mpi", o->mpi,
+                  "spread the episodes over the ranks of an MPI job (mpirun -n K pegnav eval "
+                  "--mpi ...); rank 0 writes the outputs");
     cmd->add_option("--report-pictures", o->report_pictures,
                     "worst episodes per policy drawn in report.html, re-run for the purpose "
                     "(default 2; 0: none)")

@@ -41,11 +41,15 @@ Result<void> write_episode_json(const EpisodeResult& r, const std::filesystem::p
   return files::write_atomically(file, j.dump(2) + "\n");
 }
 
-Result<void> write_trajectory_csv(const EpisodeResult& r, const std::filesystem::path& file) {
+std::string trajectory_csv(const EpisodeResult& r) {
   std::string text = "t,x,y,theta\n";
   for (const auto& s : r.trajectory)
     text += fmt::format("{:.3f},{:.4f},{:.4f},{:.5f}\n", s.t, s.pose.x, s.pose.y, s.pose.theta);
-  return files::write_atomically(file, text);
+  return text;
+}
+
+Result<void> write_trajectory_csv(const EpisodeResult& r, const std::filesystem::path& file) {
+  return files::write_atomically(file, trajectory_csv(r));
 }
 
 }  // namespace pegnav

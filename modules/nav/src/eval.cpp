@@ -101,7 +101,9 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
         results[c * n_tasks + r.episode] = r;
         finished[c * n_tasks + r.episode] = 1;
       }
-  const auto to_run = n - static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1));
+  std::size_t to_run = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    to_run += !finished[i] && i % std::max<std::size_t>(o.shards, 1) == o.shard;
   ProgressBar progress(static_cast<std::int64_t>(to_run), "episodes", o.progress);
   std::mutex result_mutex;
   std::int64_t ran = 0, succeeded = 0;  // guarded by result_mutex
@@ -111,7 +113,7 @@ Result<std::vector<EpisodeResult>> run_eval(const EvalOptions& o, const Registry
   std::vector<std::vector<std::optional<Pipeline>>> pipelines(pool.size());
   for (auto& w : pipelines) w.resize(configs.size());
   auto episode = [&](std::size_t worker, std::size_t item) -> Result<void> {
-    if (finished[item]) return ok();
+    if (finished[item] || item % std::max<std::size_t>(o.shards, 1) != o.shard) return ok();
     const std::size_t c = item / n_tasks, t = item % n_tasks;
     const EvalTask& task = (*tasks)[t];
     auto& pipeline = pipelines[worker][c];

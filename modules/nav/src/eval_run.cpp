@@ -1,8 +1,11 @@
 // `pegnav eval --out DIR [--resume]`: an evaluation that a kill at any moment does not lose.
 #include <algorithm>
+#include <cstdio>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 #include <tuple>
 
 #include <fmt/core.h>
@@ -129,7 +132,41 @@ fs::path trajectory_file(const fs::path& dir, const EpisodeResult& r) {
   return dir / "trajectories" / r.policy / (std::to_string(r.episode) + ".csv");
 }
 
+/// An `eval_record` taken apart: its episodes.csv line (and the row it reads as), its legs.csv
+/// lines, its trajectory.csv text (empty when it has none).
+struct RecordParts {
+  std::string line, legs, trajectory;
+  EpisodeResult row;
+};
+
+Result<RecordParts> split_record(std::string_view record, const std::string& header) {
+  auto bad = [](const std::string& why) {
+    return make_error(Errc::invalid_input, "an episode from another process: " + why);
+  };
+  const auto eol = record.find('\n');
+  std::size_t n[3] = {};
+  if (eol == std::string_view::npos ||
+      std::sscanf(std::string(record.substr(0, eol)).c_str(), "%zu %zu %zu", &n[0], &n[1], &n[2]) != 3)
+    return bad("no length line");
+  if (eol + 1 + n[0] + n[1] + n[2] != record.size()) return bad("lengths do not add up");
+  RecordParts p;
+  p.line = std::string(record.substr(eol + 1, n[0]));
+  p.legs = std::string(record.substr(eol + 1 + n[0], n[1]));
+  p.trajectory = std::string(record.substr(eol + 1 + n[0] + n[1], n[2]));
+  auto parsed = parse_episodes_csv(header + p.line);
+  if (!parsed || parsed->rows.size() != 1 || parsed->torn)
+    return bad(parsed ? "not one episodes.csv line" : parsed.error().message);
+  p.row = std::move(parsed->rows[0]);
+  return p;
+}
+
 }  // namespace
+
+std::string eval_record(const EpisodeResult& r, bool trajectory) {
+  const std::string line = episodes_csv_row(r), legs = legs_csv_rows(r),
+                    path = trajectory ? trajectory_csv(r) : std::string();
+  return fmt::format("{} {} {}\n", line.size(), legs.size(), path.size()) + line + legs + path;
+}
 
 Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const Registry& registry,
                                                const fs::path& dir, const EvalRunOptions& run) {
@@ -219,8 +256,11 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
   if (!fs::exists(legs, ec))
     if (auto w = files::append(legs, std::string(legs_csv_header) + "\n"); !w) return w.error();
 
-  // Each finished episode: its trajectory, its legs, then its line (so a line implies both).
+  // Each finished episode: its trajectory, its legs, then its line (so a line implies both),
+  // one at a time whether it ran here or elsewhere.
+  std::mutex writing;
   o.on_result = [&](const EpisodeResult& r) -> Result<void> {
+    std::lock_guard lock(writing);
     if (run.trajectories)
       if (auto w = write_trajectory_csv(r, trajectory_file(dir, r)); !w) return w;
     if (const std::string rows = legs_csv_rows(r); !rows.empty())
@@ -228,8 +268,32 @@ Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const
     return files::append(csv, episodes_csv_row(r));
   };
   o.keep_trajectories = false;  // written above; the rows below come from the file
+  std::optional<Result<void>> remote;
+  std::jthread elsewhere;
+  if (run.elsewhere) {
+    const EvalRunOptions::Append append = [&](std::string_view record) -> Result<void> {
+      auto parts = split_record(record, header);
+      if (!parts) return std::move(parts).error();
+      std::lock_guard lock(writing);
+      if (run.trajectories && !parts->trajectory.empty())
+        if (auto w = files::write_atomically(trajectory_file(dir, parts->row), parts->trajectory);
+            !w)
+          return w;
+      if (!parts->legs.empty())
+        if (auto w = files::append(legs, parts->legs); !w) return w;
+      return files::append(csv, parts->line);
+    };
+    elsewhere = std::jthread([&, append](std::stop_token stop) {
+      remote = run.elsewhere(stop, o.done, append);
+    });
+  }
   auto results = run_eval(o, registry);
+  if (elsewhere.joinable()) {
+    if (!results) elsewhere.request_stop();
+    elsewhere.join();
+  }
   if (!results) return results;
+  if (remote && !*remote) return std::move(*remote).error();
 
   // The final form, from the file as written: the same for a resumed and an uninterrupted run.
   auto text = files::read(csv);

@@ -425,7 +425,7 @@ TEST_CASE("a resumed eval equals an uninterrupted one and refuses other argument
   o.seed = 5;
   o.jobs = 1;
   o.progress = false;
-  EvalRunOptions run{"pegnav eval test", false, true};
+  EvalRunOptions run{"pegnav eval test", false, true, {}};
   auto whole = run_eval_in(o, registry(), dir.path / "whole", run);
   if (!whole) FAIL(whole.error().message);
   REQUIRE(whole->size() == 3);
@@ -543,7 +543,7 @@ TEST_CASE("an eval over a maps folder whose name holds a comma and a quote resum
   o.maps_dir = maps;
   o.jobs = 1;
   o.progress = false;
-  EvalRunOptions run{"pegnav eval test", false, false};
+  EvalRunOptions run{"pegnav eval test", false, false, {}};
   auto whole = run_eval_in(o, registry(), dir.path / "whole", run);
   if (!whole) FAIL(whole.error().message);
   REQUIRE(whole->size() == 2);

@@ -97,5 +97,7 @@ double spl(bool success, double shortest, double travelled);
 Result<void> write_episode_json(const EpisodeResult& r, const std::filesystem::path& file);
 /// trajectory.csv: `t,x,y,theta`.
 Result<void> write_trajectory_csv(const EpisodeResult& r, const std::filesystem::path& file);
+/// The text of that file.
+std::string trajectory_csv(const EpisodeResult& r);
 
 }  // namespace pegnav

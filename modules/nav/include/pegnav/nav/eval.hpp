@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -34,6 +35,10 @@ struct EvalOptions {
   /// false: each result's trajectory is dropped once `on_result` has seen it, so a long
   /// evaluation holds only its rows (`run_eval_in` writes the trajectories as they come).
   bool keep_trajectories = true;
+  /// A fixed share of the work (several processes, e.g. MPI ranks): the episodes are numbered
+  /// config by config, task by task, and episode i runs where i % shards == shard. The others
+  /// are left out (default results in the returned list).
+  std::size_t shard = 0, shards = 1;
 };
 
 /// One episode of the task list, shared by every config.
@@ -164,7 +169,21 @@ struct EvalRunOptions {
   std::string command;  ///< recorded in summary.* (a resumed run keeps the first command)
   bool resume = false;
   bool trajectories = false;  ///< also write trajectories/<policy>/<episode>.csv
+  /// Episodes run elsewhere (the other shards, `EvalOptions::shard`): called once `dir` is
+  /// ready with the episodes already finished (none for a fresh run), on a thread of its own
+  /// beside this process's share; it hands every finished episode of the others, as
+  /// `eval_record` made it, to `append` (which writes it as this process's own are written)
+  /// and returns when they are all done, or with the first error. When this process's share
+  /// fails, `stop` is requested and it must return soon.
+  using Append = std::function<Result<void>(std::string_view record)>;
+  std::function<Result<void>(std::stop_token stop, const std::vector<EpisodeResult>& finished,
+                             const Append& append)>
+      elsewhere;
 };
+
+/// One finished episode as text, for the process that writes the run's files: its
+/// episodes.csv line, its legs.csv lines and, with `trajectory`, its trajectory.csv.
+std::string eval_record(const EpisodeResult& r, bool trajectory);
 Result<std::vector<EpisodeResult>> run_eval_in(const EvalOptions& options, const Registry& registry,
                                                const std::filesystem::path& dir,
                                                const EvalRunOptions& run);
