@@ -57,6 +57,19 @@ if(PEGNAV_BUILD_TESTS)
       PASS_REGULAR_EXPRESSION "learned +SR [0-9.]+ +SPL")
     list(APPEND _ex_tests examples:python_learned_vs_env)
   endif()
+  # mpi4py: the evaluation and VectorEnv rollouts over 2 ranks of a real mpirun.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import mpi4py" RESULT_VARIABLE _no_mpi4py
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(PEGNAV_MPIRUN AND _no_mpi4py EQUAL 0)
+    add_test(NAME examples:python_mpi
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/python_mpi_test.sh ${Python_EXECUTABLE}
+                     ${PEGNAV_MPIRUN} ${_ex}/mpi_eval.py)
+    set_tests_properties(examples:python_mpi PROPERTIES PROCESSORS 2)
+    list(APPEND _ex_tests examples:python_mpi)
+  else()
+    message(STATUS "pegnav: mpi4py or mpirun not found, examples:python_mpi is not registered. "
+                   "Install them with: apt-get install python3-mpi4py openmpi-bin")
+  endif()
   set_tests_properties(${_ex_tests} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PEGNAV_PLUGIN_PATH=" TIMEOUT 600)
 endif()
