@@ -66,9 +66,12 @@ Result<void> receive(std::stop_token stop, int ranks, const std::vector<EpisodeR
           return make_error(w.error().code,
                             fmt::format("rank {}: {}", status.MPI_SOURCE, w.error().message));
         break;
-      case done_tag: ++done; break;
+      case done_tag:
+        ++done;
+        break;
       default:
-        return make_error(Errc::invalid_input, fmt::format("rank {}: {}", status.MPI_SOURCE, buffer));
+        return make_error(Errc::invalid_input,
+                          fmt::format("rank {}: {}", status.MPI_SOURCE, buffer));
     }
   }
   return ok();

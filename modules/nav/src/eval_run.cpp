@@ -145,8 +145,9 @@ Result<RecordParts> split_record(std::string_view record, const std::string& hea
   };
   const auto eol = record.find('\n');
   std::size_t n[3] = {};
+  const std::string lengths(record.substr(0, std::min(eol, record.size())));
   if (eol == std::string_view::npos ||
-      std::sscanf(std::string(record.substr(0, eol)).c_str(), "%zu %zu %zu", &n[0], &n[1], &n[2]) != 3)
+      std::sscanf(lengths.c_str(), "%zu %zu %zu", &n[0], &n[1], &n[2]) != 3)
     return bad("no length line");
   if (eol + 1 + n[0] + n[1] + n[2] != record.size()) return bad("lengths do not add up");
   RecordParts p;

@@ -19,12 +19,23 @@ std::string escape(std::string_view s) {
   out.reserve(s.size());
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -56,7 +67,9 @@ std::string base64(std::string_view bytes) {
 /// Colours of the policies in the charts (Okabe-Ito, readable for colour-blind readers).
 constexpr const char* palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                    "#E69F00", "#56B4E9", "#000000", "#F0E442"};
-const char* colour(std::size_t i) { return palette[i % std::size(palette)]; }
+const char* colour(std::size_t i) {
+  return palette[i % std::size(palette)];
+}
 
 /// A round axis maximum at or above `v` (1, 2 or 5 times a power of ten).
 double nice_max(double v) {
@@ -156,8 +169,8 @@ void summary_table(std::string& h, const std::vector<PolicySummary>& summary,
        "<th>status</th><th>reason</th><th>episodes</th></tr></thead><tbody>\n";
   for (const auto& s : summary)
     for (const auto& f : s.failures)
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                       escape(s.policy), escape(f.status), escape(f.reason), f.episodes);
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", escape(s.policy),
+                       escape(f.status), escape(f.reason), f.episodes);
   h += "</tbody></table>\n";
 }
 
@@ -165,20 +178,23 @@ void bar_chart(std::string& h, const std::vector<PolicySummary>& summary,
                const std::vector<std::pair<double, double>>& ci) {
   const double left = 170, width = 420, row = 28, top = 10;
   const double height = top + row * static_cast<double>(summary.size()) + 34;
-  h += fmt::format("<svg id=\"spl-bars\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" "
-                   "height=\"{:.0f}\" role=\"img\" aria-label=\"SPL per policy\">\n",
-                   left + width + 70, height);
+  h += fmt::format(
+      "<svg id=\"spl-bars\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" "
+      "height=\"{:.0f}\" role=\"img\" aria-label=\"SPL per policy\">\n",
+      left + width + 70, height);
   const double axis_y = top + row * static_cast<double>(summary.size());
   for (int k = 0; k <= 5; ++k) {
     const double x = left + width * k / 5.0;
-    h += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
-                     "stroke=\"#ddd\"/><text x=\"{0:.1f}\" y=\"{3:.1f}\" "
-                     "text-anchor=\"middle\">{4:.1f}</text>\n",
-                     x, top, axis_y, axis_y + 16, k / 5.0);
+    h += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
+        "stroke=\"#ddd\"/><text x=\"{0:.1f}\" y=\"{3:.1f}\" "
+        "text-anchor=\"middle\">{4:.1f}</text>\n",
+        x, top, axis_y, axis_y + 16, k / 5.0);
   }
-  h += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">SPL (bars: mean; "
-                   "lines: 95 % bootstrap interval)</text>\n",
-                   left + width / 2, axis_y + 31);
+  h += fmt::format(
+      "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">SPL (bars: mean; "
+      "lines: 95 % bootstrap interval)</text>\n",
+      left + width / 2, axis_y + 31);
   for (std::size_t i = 0; i < summary.size(); ++i) {
     const auto& s = summary[i];
     const double y = top + row * static_cast<double>(i);
@@ -206,42 +222,47 @@ void scatter(std::string& h, const std::vector<PolicyRows>& groups) {
     for (const auto* r : g.rows) longest = std::max(longest, r->shortest_length_m);
   const double x_max = nice_max(longest);
   const double legend = 18.0 * static_cast<double>(groups.size());
-  h += fmt::format("<svg id=\"spl-scatter\" xmlns=\"http://www.w3.org/2000/svg\" "
-                   "width=\"{:.0f}\" height=\"{:.0f}\" role=\"img\" "
-                   "aria-label=\"SPL against shortest length\">\n",
-                   left + width + 190, std::max(top + height + 40, legend + 20));
+  h += fmt::format(
+      "<svg id=\"spl-scatter\" xmlns=\"http://www.w3.org/2000/svg\" "
+      "width=\"{:.0f}\" height=\"{:.0f}\" role=\"img\" "
+      "aria-label=\"SPL against shortest length\">\n",
+      left + width + 190, std::max(top + height + 40, legend + 20));
   for (int k = 0; k <= 5; ++k) {
     const double y = top + height - height * k / 5.0;
     const double x = left + width * k / 5.0;
-    h += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" "
-                     "stroke=\"#e4e4e4\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\" "
-                     "text-anchor=\"end\">{5:.1f}</text>\n",
-                     left, y, left + width, left - 6, y + 4, k / 5.0);
-    h += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
-                     "stroke=\"#e4e4e4\"/><text x=\"{0:.1f}\" y=\"{3:.1f}\" "
-                     "text-anchor=\"middle\">{4:g}</text>\n",
-                     x, top, top + height, top + height + 16, x_max * k / 5.0);
+    h += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" "
+        "stroke=\"#e4e4e4\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\" "
+        "text-anchor=\"end\">{5:.1f}</text>\n",
+        left, y, left + width, left - 6, y + 4, k / 5.0);
+    h += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
+        "stroke=\"#e4e4e4\"/><text x=\"{0:.1f}\" y=\"{3:.1f}\" "
+        "text-anchor=\"middle\">{4:g}</text>\n",
+        x, top, top + height, top + height + 16, x_max * k / 5.0);
   }
-  h += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">shortest length (m)"
-                   "</text><text x=\"12\" y=\"{:.1f}\" transform=\"rotate(-90 12 {:.1f})\" "
-                   "text-anchor=\"middle\">SPL</text>\n",
-                   left + width / 2, top + height + 34, top + height / 2, top + height / 2);
+  h += fmt::format(
+      "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">shortest length (m)"
+      "</text><text x=\"12\" y=\"{:.1f}\" transform=\"rotate(-90 12 {:.1f})\" "
+      "text-anchor=\"middle\">SPL</text>\n",
+      left + width / 2, top + height + 34, top + height / 2, top + height / 2);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     h += fmt::format("<g fill=\"{}\" fill-opacity=\"0.7\">\n", colour(i));
     for (const auto* r : groups[i].rows) {
       const double x = left + width * std::clamp(r->shortest_length_m / x_max, 0.0, 1.0);
       const double y = top + height - height * std::clamp(r->spl, 0.0, 1.0);
-      h += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}, episode {}: "
-                       "{} - SPL {:.3f}, shortest {:.1f} m, path {:.1f} m</title></circle>\n",
-                       x, y, escape(r->policy), r->episode, escape(r->map), r->spl,
-                       r->shortest_length_m, r->path_length_m);
+      h += fmt::format(
+          "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\"><title>{}, episode {}: "
+          "{} - SPL {:.3f}, shortest {:.1f} m, path {:.1f} m</title></circle>\n",
+          x, y, escape(r->policy), r->episode, escape(r->map), r->spl, r->shortest_length_m,
+          r->path_length_m);
     }
     h += "</g>\n";
     const double ly = top + 8 + 18.0 * static_cast<double>(i);
-    h += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\"/><text x=\"{:.1f}\" "
-                     "y=\"{:.1f}\">{}</text>\n",
-                     left + width + 20, ly, colour(i), left + width + 30, ly + 4,
-                     escape(groups[i].policy));
+    h += fmt::format(
+        "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"{}\"/><text x=\"{:.1f}\" "
+        "y=\"{:.1f}\">{}</text>\n",
+        left + width + 20, ly, colour(i), left + width + 30, ly + 4, escape(groups[i].policy));
   }
   h += "</svg>\n";
 }
@@ -280,10 +301,11 @@ std::string report_html(const ReportInput& in) {
          "comparison</th><th>episodes</th><th>mean SPL difference</th><th>95 % interval</th>"
          "<th>ahead / behind</th></tr></thead><tbody>\n";
     for (const auto& p : paired)
-      h += fmt::format("<tr><td>{} − {}</td><td>{}</td><td>{:+.4f}</td><td>[{:+.4f}, {:+.4f}]"
-                       "</td><td>{} / {}</td></tr>\n",
-                       escape(p.first), escape(p.other), p.episodes, p.mean_diff, p.ci_low,
-                       p.ci_high, p.better, p.worse);
+      h += fmt::format(
+          "<tr><td>{} − {}</td><td>{}</td><td>{:+.4f}</td><td>[{:+.4f}, {:+.4f}]"
+          "</td><td>{} / {}</td></tr>\n",
+          escape(p.first), escape(p.other), p.episodes, p.mean_diff, p.ci_low, p.ci_high, p.better,
+          p.worse);
     h += "</tbody></table>\n";
   }
   h += "<h2>SPL against shortest length</h2>\n";
@@ -297,9 +319,10 @@ std::string report_html(const ReportInput& in) {
     for (const auto& t : in.thumbnails) {
       h += "<figure>";
       if (!t.png.empty())
-        h += fmt::format("<img alt=\"{}, episode {}\" src=\"data:image/png;base64,{}\" "
-                         "width=\"100%\">",
-                         escape(t.policy), t.episode, base64(t.png));
+        h += fmt::format(
+            "<img alt=\"{}, episode {}\" src=\"data:image/png;base64,{}\" "
+            "width=\"100%\">",
+            escape(t.policy), t.episode, base64(t.png));
       h += fmt::format("<figcaption>{}</figcaption></figure>\n", escape(t.caption));
     }
     h += "</div>\n";

@@ -1,7 +1,6 @@
 // report.html: its parts, escaping, the choice of the worst episodes and their pictures.
 #include <catch2/catch.hpp>
 
-
 #include "built_plugins.hpp"
 #include "pegnav/report/report.hpp"
 #include "temp_dir.hpp"
@@ -45,8 +44,8 @@ TEST_CASE("report_html holds the tables, both charts and the pictures", "[report
   in.thumbnails.push_back({"alpha", 0, "no picture: map source: broken", ""});
   const std::string h = report_html(in);
   CHECK(h.starts_with("<!DOCTYPE html>"));
-  for (const char* id : {"id=\"summary\"", "id=\"spl-bars\"", "id=\"spl-scatter\"",
-                         "id=\"paired\"", "id=\"failures\""})
+  for (const char* id : {"id=\"summary\"", "id=\"spl-bars\"", "id=\"spl-scatter\"", "id=\"paired\"",
+                         "id=\"failures\""})
     CHECK(count(h, id) == 1);
   // Nothing from the run reaches the page unescaped.
   CHECK(count(h, "b<&>") == 0);
@@ -69,8 +68,7 @@ TEST_CASE("report_html holds the tables, both charts and the pictures", "[report
   CHECK(count(h, "src=\"http") == 0);
 }
 
-TEST_CASE("the worst episodes: failures first, then the lowest SPL, the longest path",
-          "[report]") {
+TEST_CASE("the worst episodes: failures first, then the lowest SPL, the longest path", "[report]") {
   std::vector<EpisodeResult> r{row("p", 0, 0.8, true),  row("p", 1, 0.3, true, 20.0),
                                row("p", 2, 0.0, false), row("p", 3, 0.3, true, 30.0),
                                row("q", 0, 0.9, true),  row("q", 1, 0.95, true)};
@@ -88,10 +86,11 @@ TEST_CASE("the worst episodes: failures first, then the lowest SPL, the longest 
 
 TEST_CASE("thumbnails re-run the episodes they show", "[report]") {
   testing::TempDir dir("report");
-  const auto config = dir.write("greedy.yaml", "navigator:\n  fidelity: waypoint\n"
-                                               "  frontier_policy: {plugin: nearest_to_goal}\n"
-                                               "  graph_extractor: {plugin: path_extended}\n"
-                                               "  motion_controller: {plugin: waypoint}\n");
+  const auto config = dir.write("greedy.yaml",
+                                "navigator:\n  fidelity: waypoint\n"
+                                "  frontier_policy: {plugin: nearest_to_goal}\n"
+                                "  graph_extractor: {plugin: path_extended}\n"
+                                "  motion_controller: {plugin: waypoint}\n");
   EvalOptions o;
   o.configs = {config};
   o.difficulty = "easy";

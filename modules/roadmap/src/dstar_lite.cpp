@@ -174,7 +174,7 @@ std::optional<std::vector<RoadmapVertex>> DStarLite::extract(const Roadmap& g,
 }
 
 std::optional<std::vector<RoadmapVertex>> DStarLite::path(const Roadmap& g, RoadmapVertex from,
-                                                         RoadmapVertex to) {
+                                                          RoadmapVertex to) {
   const auto n = boost::num_vertices(g);
   expanded_ = 0;
   if (from >= n || to >= n) return std::nullopt;
