@@ -58,7 +58,7 @@ for _ in $(seq 1 600); do
     for p in $(pgrep -f "$dir/greedy.yaml"); do
       tr '\0' '\n' < "/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && victim=$p
     done
-    [ -n "$victim" ] && { kill -KILL "$victim"; break; }
+    if [ -n "$victim" ]; then kill -KILL "$victim" 2>/dev/null || victim=""; break; fi
   fi
   sleep 0.05
 done
