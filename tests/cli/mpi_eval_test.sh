@@ -13,6 +13,10 @@ mpirun="$2"
 dir=$(mktemp -d)
 trap 'pkill -KILL -f "$dir/" 2>/dev/null; rm -rf "$dir"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
+# Under ASan (scripts/test-asan) the ranks run without leak detection: Open MPI keeps allocations
+# of MPI_Init in components it unloads at MPI_Finalize, which LeakSanitizer can neither free nor
+# name. Memory errors and undefined behaviour are still reported.
+rank_env=(-x "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 export OMPI_MCA_btl=self,vader OMPI_MCA_rmaps_base_oversubscribe=1
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -42,13 +46,13 @@ same() {  # same RUN_A RUN_B WHAT
 # 1. One process, then 3 ranks; the same relative --out, so the recorded commands agree.
 mkdir -p "$dir/one" "$dir/three" "$dir/killed"
 (cd "$dir/one" && "$pegnav" --quiet "${args[@]}" > log 2>&1) || bad "the single run failed: $(cat "$dir/one/log")"
-(cd "$dir/three" && timeout 300 "$mpirun" -n 3 "$pegnav" --quiet "${mpiargs[@]}" > log 2>&1) ||
+(cd "$dir/three" && timeout 300 "$mpirun" "${rank_env[@]}" -n 3 "$pegnav" --quiet "${mpiargs[@]}" > log 2>&1) ||
   bad "mpirun -n 3 failed: $(cat "$dir/three/log")"
 [ "$(wc -l < "$dir/one/out/episodes.csv")" -eq 25 ] || bad "the single run has not 24 episodes"
 same "$dir/one/out" "$dir/three/out" "3 ranks"
 
 # 2. Kill rank 1 once a few episodes are written; the job ends; --resume (one process) completes.
-(cd "$dir/killed" && exec timeout 300 "$mpirun" -n 3 "$pegnav" --quiet "${mpiargs[@]}" > log 2>&1) &
+(cd "$dir/killed" && exec timeout 300 "$mpirun" "${rank_env[@]}" -n 3 "$pegnav" --quiet "${mpiargs[@]}" > log 2>&1) &
 job=$!
 victim=""
 for _ in $(seq 1 600); do
@@ -76,7 +80,7 @@ same "$dir/one/out" "$dir/killed/out" "killed rank 1 at $written episodes, then 
 
 # 3. Rank 1 reads another, missing maps folder (an MPMD launch): its message on rank 0.
 start=$(date +%s)
-out=$(cd "$dir" && timeout 120 "$mpirun" -n 1 "$pegnav" "${mpiargs[@]}" : \
+out=$(cd "$dir" && timeout 120 "$mpirun" "${rank_env[@]}" -n 1 "$pegnav" "${mpiargs[@]}" : \
         -n 1 "$pegnav" eval --mpi --config "$dir/greedy.yaml" --config "$dir/dice.yaml" \
         --maps "$dir/no_such_maps" --seed 1 --jobs 1 --out out2 2>&1)
 rc=$?

@@ -5,9 +5,13 @@
 set -uo pipefail
 python="$1"; mpirun="$2"; example="$3"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+# Under ASan (scripts/test-asan) the ranks run without leak detection: Open MPI keeps allocations
+# of MPI_Init in components it unloads at MPI_Finalize, which LeakSanitizer can neither free nor
+# name. Memory errors and undefined behaviour are still reported.
+rank_env=(-x "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 export OMPI_MCA_rmaps_base_oversubscribe=1
 one=$("$python" "$example" --episodes 5 --decisions 20) || { echo "FAIL: one rank: $one"; exit 1; }
-two=$(timeout 300 "$mpirun" -n 2 "$python" "$example" --episodes 5 --decisions 20 2>&1) ||
+two=$(timeout 300 "$mpirun" "${rank_env[@]}" -n 2 "$python" "$example" --episodes 5 --decisions 20 2>&1) ||
   { echo "FAIL: mpirun -n 2: $two"; exit 1; }
 fail=0
 [ "$(grep '^episode ' <<< "$one")" = "$(grep '^episode ' <<< "$two")" ] ||
