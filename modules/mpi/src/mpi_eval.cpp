@@ -10,6 +10,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -38,6 +39,15 @@ void send(const std::string& text, Tag tag) {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
 }
 
+/// Another rank failed (or sent what rank 0 cannot write): its message, then the job ends at
+/// once, rather than after rank 0's own share.
+[[noreturn]] void end_job(int rank, const std::string& message) {
+  log::error(fmt::format("rank {}: {}", rank, message));
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 2);
+  std::abort();  // MPI_Abort does not return
+}
+
 /// Rank 0's receiving side, beside its own share: until every other rank is done.
 Result<void> receive(std::stop_token stop, int ranks, const std::vector<EpisodeResult>& finished,
                      const EvalRunOptions::Append& append) {
@@ -62,16 +72,13 @@ Result<void> receive(std::stop_token stop, int ranks, const std::vector<EpisodeR
              MPI_STATUS_IGNORE);
     switch (status.MPI_TAG) {
       case record_tag:
-        if (auto w = append(buffer); !w)
-          return make_error(w.error().code,
-                            fmt::format("rank {}: {}", status.MPI_SOURCE, w.error().message));
+        if (auto w = append(buffer); !w) end_job(status.MPI_SOURCE, w.error().message);
         break;
       case done_tag:
         ++done;
         break;
       default:
-        return make_error(Errc::invalid_input,
-                          fmt::format("rank {}: {}", status.MPI_SOURCE, buffer));
+        end_job(status.MPI_SOURCE, buffer);
     }
   }
   return ok();
