@@ -47,6 +47,14 @@ if(TARGET pegnav_mpi AND PEGNAV_MPIRUN)
   set_tests_properties(cli:eval_mpi PROPERTIES
     ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
 endif()
+# pegnav train --mpi under a real mpirun (the trainer needs the LibTorch build).
+if(TARGET pegnav_mpi AND TARGET pegnav-train AND PEGNAV_MPIRUN)
+  add_test(NAME cli:train_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_train_test.sh $<TARGET_FILE:pegnav>
+                   ${PEGNAV_MPIRUN})
+  set_tests_properties(cli:train_mpi PROPERTIES
+    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
+endif()
 # scripts/reproduce-paper --quick (the learned rows need the LibTorch build).
 if(TARGET pegnav-train)
   add_test(NAME scripts:reproduce_paper_quick

@@ -1,9 +1,10 @@
-# `pegnav eval --mpi`: an evaluation over the ranks of an MPI job (used by the cli only).
+# `pegnav eval --mpi` and `pegnav train --mpi`: runs over the ranks of an MPI job (used by the
+# cli and the trainer only).
 if(NOT PEGNAV_MPI_FOUND)
   return()
 endif()
 pegnav_add_module(mpi
-  SOURCES src/mpi_eval.cpp
+  SOURCES src/comm.cpp src/mpi_eval.cpp
   PUBLIC_DEPS pegnav::nav
   PRIVATE_DEPS MPI::MPI_C fmt::fmt
   INTERNAL)

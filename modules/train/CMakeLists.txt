@@ -5,10 +5,15 @@ if(NOT PEGNAV_WITH_TORCH)
 endif()
 
 pegnav_add_module(train
-  SOURCES src/replay.cpp src/sac.cpp src/trainer.cpp
+  SOURCES src/replay.cpp src/sac.cpp src/rollouts.cpp src/mpi_training.cpp src/trainer.cpp
   PUBLIC_DEPS pegnav::nav pegnav_learned
   PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt
   INTERNAL)
+# `pegnav train --mpi` (src/mpi_training.cpp) when this build has MPI.
+if(TARGET pegnav_mpi)
+  target_link_libraries(pegnav_train PRIVATE pegnav::mpi)
+  target_compile_definitions(pegnav_train PRIVATE PEGNAV_TRAIN_MPI)
+endif()
 
 add_executable(pegnav-train src/main.cpp)
 target_link_libraries(pegnav-train PRIVATE pegnav::train CLI11::CLI11)

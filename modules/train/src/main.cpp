@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
                                  "config's map source)")
       ->check(CLI::ExistingDirectory);
   app.add_flag("--resume", o.resume, "continue the run in --out from its checkpoint");
+  app.add_flag("--mpi", o.mpi,
+               "rollouts on every rank of an MPI job (mpirun -n K pegnav train --mpi ...), the "
+               "learner on rank 0, which writes --out (training.mpi_mode: sync or async)");
   app.add_option("--seed", o.seed, "training seed");
   app.add_option("--set", o.overrides, "override a config key, e.g. training.batch_size=32");
   auto* quiet_flag =
@@ -70,6 +73,7 @@ int main(int argc, char** argv) {
     log::error("train: " + r.error().message);
     return r.error().code == Errc::failed || r.error().code == Errc::unreachable ? 1 : 2;
   }
+  if (!r->writes) return 0;  // another rank of an MPI job: rank 0 reports
   std::printf("trained %lld episodes, %lld updates, %lld transitions in %.0f s; best held-back "
               "SPL %.3f; model: %s\nthis run: %.0f environment steps/s (rollouts), %.2f "
               "updates/s\n",
@@ -77,5 +81,8 @@ int main(int argc, char** argv) {
               static_cast<long long>(r->progress.updates),
               static_cast<long long>(r->progress.transitions), r->progress.wall_s,
               r->best_eval_spl, r->model.c_str(), r->env_steps_per_s, r->updates_per_s);
+  std::printf("over the wall time: %.0f environment steps/s, %.2f updates/s\n",
+              r->env_steps_per_wall_s, r->updates_per_wall_s);
+  if (!r->traffic.empty()) std::printf("%s\n", r->traffic.c_str());
   return 0;
 }

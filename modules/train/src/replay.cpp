@@ -20,18 +20,18 @@ constexpr std::uint64_t no_graph = std::numeric_limits<std::uint64_t>::max();
 
 class Writer {
  public:
-  explicit Writer(std::ofstream& out) : out_(out) {}
+  explicit Writer(std::string& out) : out_(out) {}
   template <class T>
   void put(const T& v) {
-    out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
+    out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
   void put_array(const T* p, std::size_t n) {
-    out_.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(n * sizeof(T)));
+    if (n > 0) out_.append(reinterpret_cast<const char*>(p), n * sizeof(T));
   }
 
  private:
-  std::ofstream& out_;
+  std::string& out_;
 };
 
 /// Reads with bounds: every count is checked against the bytes left before anything is
@@ -104,7 +104,7 @@ std::vector<const Transition*> ReplayBuffer::in_order() const {
   return out;
 }
 
-Result<void> ReplayBuffer::save(const fs::path& file) const {
+std::string encode_transitions(std::span<const Transition* const> transitions) {
   // Graphs by identity: consecutive transitions share one (next of t = state of t + 1).
   std::unordered_map<const PolicyInput*, std::uint64_t> ids;
   std::vector<const PolicyInput*> graphs;
@@ -114,29 +114,36 @@ Result<void> ReplayBuffer::save(const fs::path& file) const {
     if (fresh) graphs.push_back(g.get());
     return it->second;
   };
-  const auto order = in_order();
   std::vector<std::array<std::uint64_t, 2>> refs;
-  refs.reserve(order.size());
-  for (const Transition* t : order) refs.push_back({id_of(t->state), id_of(t->next)});
+  refs.reserve(transitions.size());
+  for (const Transition* t : transitions) refs.push_back({id_of(t->state), id_of(t->next)});
 
+  std::string bytes;
+  Writer w(bytes);
+  w.put_array(magic, sizeof magic);
+  w.put(static_cast<std::uint64_t>(graphs.size()));
+  for (const PolicyInput* g : graphs) write_graph(w, *g);
+  w.put(static_cast<std::uint64_t>(transitions.size()));
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    const Transition& t = *transitions[i];
+    w.put(refs[i][0]);
+    w.put(static_cast<std::uint64_t>(t.action));
+    w.put(t.reward);
+    w.put(static_cast<std::uint8_t>(t.done ? 1 : 0));
+    w.put(refs[i][1]);
+    w.put(static_cast<std::uint64_t>(t.oracle_cost.size()));
+    w.put_array(t.oracle_cost.data(), t.oracle_cost.size());
+  }
+  return bytes;
+}
+
+Result<void> ReplayBuffer::save(const fs::path& file) const {
+  const std::string bytes = encode_transitions(in_order());
   const fs::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return make_error(Errc::io, tmp.string() + ": cannot be written");
-    Writer w(out);
-    w.put_array(magic, sizeof magic);
-    w.put(static_cast<std::uint64_t>(graphs.size()));
-    for (const PolicyInput* g : graphs) write_graph(w, *g);
-    w.put(static_cast<std::uint64_t>(order.size()));
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      w.put(refs[i][0]);
-      w.put(static_cast<std::uint64_t>(order[i]->action));
-      w.put(order[i]->reward);
-      w.put(static_cast<std::uint8_t>(order[i]->done ? 1 : 0));
-      w.put(refs[i][1]);
-      w.put(static_cast<std::uint64_t>(order[i]->oracle_cost.size()));
-      w.put_array(order[i]->oracle_cost.data(), order[i]->oracle_cost.size());
-    }
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) return make_error(Errc::io, tmp.string() + ": write failed (disk full?)");
   }
@@ -146,14 +153,8 @@ Result<void> ReplayBuffer::save(const fs::path& file) const {
   return ok();
 }
 
-Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capacity) {
-  auto corrupt = [&](const std::string& why) {
-    return make_error(Errc::invalid_input, file.string() + ": not a usable replay buffer (" +
-                                               why + "); delete it to refill from scratch");
-  };
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return make_error(Errc::io, file.string() + ": cannot be read");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+Result<std::vector<Transition>> decode_transitions(const std::string& bytes) {
+  auto corrupt = [](const std::string& why) { return make_error(Errc::invalid_input, why); };
   Reader r(bytes);
   char head[sizeof magic];
   if (!r.get_array(head, sizeof head)) return corrupt("wrong magic: not written by pegnav train");
@@ -172,7 +173,7 @@ Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capaci
   }
   std::uint64_t n = 0;
   if (!r.get(n)) return corrupt("truncated before the transitions");
-  ReplayBuffer out(capacity);
+  std::vector<Transition> out;
   for (std::uint64_t i = 0; i < n; ++i) {
     std::uint64_t state = 0, action = 0, next = 0;
     std::uint8_t done = 0;
@@ -193,9 +194,23 @@ Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capaci
       return corrupt(at + "oracle costs do not match the actions");
     if (!t.done && !t.next) return corrupt(at + "no next state although not done");
     t.action = static_cast<std::size_t>(action);
-    out.push(std::move(t));
+    out.push_back(std::move(t));
   }
   if (r.left() != 0) return corrupt("trailing bytes after the last transition");
+  return out;
+}
+
+Result<ReplayBuffer> ReplayBuffer::load(const fs::path& file, std::size_t capacity) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return make_error(Errc::io, file.string() + ": cannot be read");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto transitions = decode_transitions(bytes);
+  if (!transitions)
+    return make_error(Errc::invalid_input, file.string() + ": not a usable replay buffer (" +
+                                               transitions.error().message +
+                                               "); delete it to refill from scratch");
+  ReplayBuffer out(capacity);
+  for (auto& t : *transitions) out.push(std::move(t));
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -321,6 +322,49 @@ Result<void> SacAgent::export_actor(const std::string& file) const {
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
   if (ec) return make_error(Errc::io, file + ": " + ec.message());
+  return ok();
+}
+
+namespace {
+
+/// The actor's parameters and buffers, in the module's order.
+std::vector<torch::Tensor> actor_tensors(const Actor& actor) {
+  auto t = actor->parameters();
+  for (auto& b : actor->buffers()) t.push_back(b);
+  return t;
+}
+
+}  // namespace
+
+std::string SacAgent::actor_weights() const {
+  std::string bytes;
+  for (const auto& t : actor_tensors(impl_->actor)) {
+    const auto c = t.detach().to(torch::kFloat).contiguous();
+    const auto n = static_cast<std::uint64_t>(c.numel());
+    bytes.append(reinterpret_cast<const char*>(&n), sizeof n);
+    bytes.append(reinterpret_cast<const char*>(c.data_ptr<float>()), n * sizeof(float));
+  }
+  return bytes;
+}
+
+Result<void> SacAgent::set_actor_weights(const std::string& bytes) {
+  torch::NoGradGuard no_grad;
+  std::size_t pos = 0;
+  for (auto& t : actor_tensors(impl_->actor)) {
+    std::uint64_t n = 0;
+    if (bytes.size() - pos < sizeof n)
+      return make_error(Errc::invalid_input, "actor weights: fewer tensors than this network has");
+    std::memcpy(&n, bytes.data() + pos, sizeof n);
+    pos += sizeof n;
+    if (n != static_cast<std::uint64_t>(t.numel()) || (bytes.size() - pos) / sizeof(float) < n)
+      return make_error(Errc::invalid_input,
+                        "actor weights: a tensor's size differs from this network's (other "
+                        "network sizes?)");
+    t.copy_(torch::from_blob(const_cast<char*>(bytes.data() + pos), t.sizes(), torch::kFloat));
+    pos += n * sizeof(float);
+  }
+  if (pos != bytes.size())
+    return make_error(Errc::invalid_input, "actor weights: more tensors than this network has");
   return ok();
 }
 

@@ -15,6 +15,7 @@
 #include "learned/learned_policy.hpp"
 #include "learned/planner_inputs.hpp"
 #include "pegnav/config/config.hpp"
+#include "pegnav/core/log.hpp"
 #include "pegnav/core/parallel.hpp"
 #include "pegnav/core/progress.hpp"
 #include "pegnav/core/random.hpp"
@@ -28,205 +29,18 @@
 #include "pegnav/train/replay.hpp"
 #include "pegnav/viz/plot.hpp"
 
+#include "mpi_training.hpp"
+#include "rollouts.hpp"
+
 namespace pegnav::train {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using detail::Rollout;
+using detail::Task;
 
 namespace {
 
-/// The policy being trained, run in-process by the navigator: asks the agent for its
-/// distribution, samples (or takes the argmax when evaluating) and logs every decision.
-class LearnerPolicy {
- public:
-  using concept_tag = frontier_policy_tag;
-  struct Params {
-    static auto fields() { return std::tuple{}; }
-  };
-  struct Decision {
-    std::shared_ptr<const PolicyInput> state;  ///< as the network read it
-    std::size_t action = 0;
-    double travelled = 0.0;
-    Point2 robot{};
-    std::vector<float> oracle_cost;  ///< per action; empty without a teacher
-  };
-  /// The ground-truth field from the goal the teacher's costs are read from.
-  struct Teacher {
-    const DistanceField* field = nullptr;
-    const OccupancyGrid* grid = nullptr;
-    double search = 0.0;
-  };
-
-  explicit LearnerPolicy(const Params&) {}
-  LearnerPolicy(const SacAgent* agent, bool greedy, std::vector<Decision>* log,
-                learned::PlannerInputs* planner, Teacher teacher)
-      : agent_(agent), greedy_(greedy), log_(log), planner_(planner), teacher_(teacher) {}
-
-  Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
-    if (!ctx.state) return make_error(Errc::internal, "trainer: no navigation state");
-    std::shared_ptr<const PolicyInput> s;
-    if (planner_) {
-      auto full = planner_->augment(in, *ctx.state);
-      if (!full) return std::move(full).error();
-      s = std::make_shared<const PolicyInput>(std::move(*full));
-    } else {
-      s = std::make_shared<const PolicyInput>(in);
-    }
-    const std::size_t a = policies::choose_action(agent_->probabilities(*s), greedy_, rng_);
-    std::vector<float> cost;
-    if (teacher_.field) {
-      const auto c = node_costs(in, *ctx.state, *teacher_.field, *teacher_.grid,
-                                          teacher_.search);
-      for (const auto node : in.action_indices)
-        cost.push_back(static_cast<float>(c[static_cast<std::size_t>(node)].total()));
-    }
-    log_->push_back(
-        {std::move(s), a, ctx.state->travelled, ctx.state->robot.position(), std::move(cost)});
-    return a;
-  }
-  void reset(std::uint64_t seed) {
-    rng_.seed(derive_seed(seed));
-    if (planner_) planner_->reset();
-  }
-
- private:
-  const SacAgent* agent_ = nullptr;
-  bool greedy_ = false;
-  std::vector<Decision>* log_ = nullptr;
-  learned::PlannerInputs* planner_ = nullptr;
-  Teacher teacher_;
-  std::mt19937_64 rng_;
-};
-static_assert(FrontierPolicy<LearnerPolicy>);
-
-struct Task {
-  std::string map;       ///< as reported
-  std::string map_path;  ///< empty: generated
-  std::uint64_t seed = 0;
-};
-
-struct Rollout {
-  EpisodeResult result;
-  std::vector<Transition> transitions;
-  double reward = 0.0;
-};
-
-/// Rewards of an episode's decisions (see trainer.hpp; the formula is nav/reward.hpp's, which
-/// pegnav.Env shares). A decision's execution lasts until the next decision (or the end); the
-/// last one collects r_arrival on success. When the episode did
-/// not reach the goal, the last decision has no successor to bootstrap from and is dropped.
-/// `potential` (empty: no shaping) holds Phi at each decision; Phi is 0 at the goal.
-Rollout to_transitions(EpisodeResult result, std::vector<LearnerPolicy::Decision>& log,
-                       const std::vector<double>& potential, const TrainParams& tp) {
-  Rollout out;
-  const RewardParams rp{tp.r_arrival, tp.w_path};
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    const bool last = i + 1 == log.size();
-    const double until = last ? result.path_length_m : log[i + 1].travelled;
-    const double r = decision_reward(rp, log[i].travelled, until, last && result.success);
-    out.reward += r;
-    if (last && !result.success) break;
-    Transition t;
-    t.state = log[i].state;
-    t.action = log[i].action;
-    t.reward = r;
-    if (!potential.empty()) t.reward += tp.gamma * (last ? 0.0 : potential[i + 1]) - potential[i];
-    t.done = last && result.success;
-    if (!last) t.next = log[i + 1].state;
-    t.oracle_cost = std::move(log[i].oracle_cost);
-    out.transitions.push_back(std::move(t));
-  }
-  if (log.empty() && result.success)
-    out.reward = decision_reward(rp, 0.0, result.path_length_m, true);
-  out.result = std::move(result);
-  return out;
-}
-
-/// One navigator per thread, with the learner installed as its frontier policy.
-struct Worker {
-  Pipeline pipeline;
-  std::vector<LearnerPolicy::Decision> log;
-  std::unique_ptr<learned::PlannerInputs> planner;  ///< when the network reads them
-  GoalFieldCache truth;                   ///< for the geodesic shaping
-
-  static Result<Worker> make(const NavigatorConfig& cfg, const Registry& reg) {
-    ComposeOptions co;
-    co.create_frontier_policy = false;
-    auto p = compose(cfg, reg, co);
-    if (!p) return std::move(p).error();
-    Worker w;
-    w.pipeline = std::move(*p);
-    return w;
-  }
-
-  /// The true geodesic field from the goal, with the robot's clearance, as the episode's
-  /// shortest path.
-  LearnerPolicy::Teacher truth_field(const Scenario& s) {
-    const double clearance = pipeline.params.robot_radius;
-    const DistanceField& f = truth.get(s.ground_truth, s.goals.front(), clearance, false);
-    return {&f, &truth.grid(), field_search_radius(clearance, s.ground_truth)};
-  }
-
-  /// Phi at each logged decision: w_path * true geodesic distance to the goal (0 if unknown).
-  std::vector<double> potentials(const Scenario& s, const TrainParams& tp) {
-    if (tp.shaping != "geodesic" || s.goals.empty()) return {};
-    const auto t = truth_field(s);
-    std::vector<double> phi;
-    for (const auto& d : log) {
-      const double g = field_distance(*t.field, *t.grid, d.robot, t.search);
-      phi.push_back(std::isfinite(g) ? tp.w_path * g : 0.0);
-    }
-    return phi;
-  }
-
-  Result<Rollout> run(const SacAgent& agent, const Task& task, bool greedy,
-                      const TrainParams& tp) {
-    log.clear();
-    const bool planned = agent.network().planner_inputs != 0;
-    if (planned && !planner)
-      planner = std::make_unique<learned::PlannerInputs>(agent.network().planner_inputs);
-    EpisodeRequest req;
-    req.seed = task.seed;
-    req.map_path = task.map_path;
-    auto scenario = pipeline.map_source->load(req);
-    if (!scenario) return std::move(scenario).error();
-    // The teacher only for training rollouts (greedy ones are evaluations).
-    const auto teacher = tp.oracle_weight > 0.0 && !greedy && !scenario->goals.empty()
-                             ? truth_field(*scenario)
-                             : LearnerPolicy::Teacher{};
-    auto adapter = new FrontierPolicyAdapter<LearnerPolicy>(
-        LearnerPolicy(&agent, greedy, &log, planned ? planner.get() : nullptr, teacher));
-    pipeline.frontier_policy = PluginHandle<FrontierPolicyInterface>(
-        adapter, [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
-    pipeline.frontier_policy_info.name = "learned (training)";
-    pipeline.frontier_policy_info.kind = PluginKind::frontier_policy;
-    pipeline.frontier_policy_info.capabilities = policies::LearnedPolicy::capabilities;
-    EpisodeResult r = run_episode(pipeline, *scenario, task.seed);
-    r.map = task.map;
-    r.seed = task.seed;
-    if (r.status == EpisodeStatus::error)
-      return make_error(Errc::failed, task.map + ": episode error: " + r.reason);
-    const auto phi = potentials(*scenario, tp);
-    return to_transitions(std::move(r), log, phi, tp);
-  }
-};
-
-/// Runs `tasks` on the pool, each worker with its own `Worker`; results in task order.
-Result<std::vector<Rollout>> run_parallel(ThreadPool& pool, std::vector<Worker>& workers,
-                                          const SacAgent& agent, const std::vector<Task>& tasks,
-                                          bool greedy, const TrainParams& tp) {
-  std::vector<std::optional<Rollout>> out(tasks.size());
-  auto r = pool.for_each(tasks.size(), [&](std::size_t worker, std::size_t i) -> Result<void> {
-    auto rollout = workers[worker].run(agent, tasks[i], greedy, tp);
-    if (!rollout) return std::move(rollout).error();
-    out[i] = std::move(*rollout);
-    return ok();
-  });
-  if (!r) return std::move(r).error();
-  std::vector<Rollout> res;
-  for (auto& o : out) res.push_back(std::move(*o));
-  return res;
-}
 
 /// The fields of one CSV line (RFC 4180 quoting, nav/csv.hpp); none when it is malformed.
 /// curves.csv is read line by line, so a map path holding a line break is not supported.
@@ -449,17 +263,6 @@ Result<void> prepare_run_dir(const TrainOptions& o) {
   return ok();
 }
 
-Result<std::vector<Worker>> make_workers(const NavigatorConfig& cfg, const Registry& registry,
-                                         std::int64_t n) {
-  std::vector<Worker> workers;
-  for (std::int64_t i = 0; i < n; ++i) {
-    auto w = Worker::make(cfg, registry);
-    if (!w) return std::move(w).error();
-    workers.push_back(std::move(*w));
-  }
-  return workers;
-}
-
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -470,11 +273,11 @@ double seconds_since(Clock::time_point t) {
 /// checkpoint.
 class Training {
  public:
-  Training(const TrainOptions& o, const TrainParams& tp, std::vector<Worker> workers, Tasks tasks)
+  Training(const TrainOptions& o, const TrainParams& tp, std::unique_ptr<detail::Collector> c,
+           Tasks tasks)
       : o_(o),
         tp_(tp),
-        workers_(std::move(workers)),
-        pool_(workers_.size()),
+        collector_(std::move(c)),
         tasks_(std::move(tasks)),
         agent_(tp.network(), tp.sac(), o.seed),
         ckpt_(o.out / run_files::checkpoint),
@@ -531,9 +334,9 @@ class Training {
   bool done() const { return prog_.episodes >= tp_.episodes; }
 
   Result<void> step() {
-    const auto batch = next_batch();
-    const auto k = static_cast<std::int64_t>(batch.size());
-    if (auto r = collect(batch); !r) return r;
+    auto collected = collect();
+    if (!collected) return std::move(collected).error();
+    const std::int64_t k = *collected;
     learn();
     const bool ck = prog_.episodes % tp_.checkpoint_every < k || prog_.episodes >= tp_.episodes;
     bar_.update(prog_.episodes,
@@ -550,40 +353,27 @@ class Training {
 
   Result<TrainSummary> finish() {
     bar_.finish();
+    collector_->finish();
     if (auto r = checkpoint(); !r) return std::move(r).error();
     TrainSummary s;
+    s.traffic = collector_->traffic();
     s.progress = prog_;
     s.best_eval_spl = best_spl_;
     s.env_steps_per_s = rollout_s_ > 0 ? env_steps_ / rollout_s_ : 0.0;
+    const double wall = seconds_since(t0_);
+    s.env_steps_per_wall_s = wall > 0 ? env_steps_ / wall : 0.0;
+    s.updates_per_wall_s = wall > 0 ? updates_here_ / wall : 0.0;
     s.updates_per_s = update_s_ > 0 ? updates_here_ / update_s_ : 0.0;
     s.model = o_.out / run_files::model;
     return s;
   }
 
  private:
-  /// One task per thread (fewer at the end); its seed decides the map drawn from the split.
-  std::vector<Task> next_batch() const {
-    std::vector<Task> batch;
-    const auto k = std::min<std::int64_t>(tp_.threads, tp_.episodes - prog_.episodes);
-    for (std::int64_t i = 0; i < k; ++i) {
-      const std::uint64_t seed =
-          derive_seed(o_.seed, static_cast<std::uint64_t>(prog_.episodes + i));
-      if (!tasks_.train.empty()) {
-        Task t = tasks_.train[seed % tasks_.train.size()];
-        t.seed = seed;
-        batch.push_back(t);
-      } else {
-        batch.push_back(
-            {fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)});
-      }
-    }
-    return batch;
-  }
-
-  /// Runs the batch, stores its transitions and logs one curves.csv row per episode.
-  Result<void> collect(const std::vector<Task>& batch) {
+  /// Collects the next batch, stores its transitions and logs one curves.csv row per
+  /// episode; the number of episodes.
+  Result<std::int64_t> collect() {
     const auto r0 = Clock::now();
-    auto rollouts = run_parallel(pool_, workers_, agent_, batch, false, tp_);
+    auto rollouts = collector_->collect(agent_, prog_.episodes, tp_.episodes);
     if (!rollouts) return std::move(rollouts).error();
     rollout_s_ += seconds_since(r0);
     for (const auto& r : *rollouts) env_steps_ += static_cast<double>(r.result.steps);
@@ -604,7 +394,7 @@ class Training {
                              wall0_ + seconds_since(t0_));
     }
     curves_.flush();
-    return ok();
+    return static_cast<std::int64_t>(rollouts->size());
   }
 
   /// The SAC updates the collected transitions paid for, once the buffer holds the warm-up.
@@ -625,7 +415,7 @@ class Training {
 
   /// Greedy episodes on the validation tasks: one eval.csv row; best.pt on a new best SPL.
   Result<void> evaluate() {
-    auto res = run_parallel(pool_, workers_, agent_, tasks_.validation, true, tp_);
+    auto res = collector_->evaluate(agent_, tasks_.validation);
     if (!res) return std::move(res).error();
     double sr = 0, spl_sum = 0, rew = 0, steps = 0;
     for (const auto& r : *res) {
@@ -669,8 +459,7 @@ class Training {
 
   const TrainOptions& o_;
   const TrainParams tp_;
-  std::vector<Worker> workers_;
-  ThreadPool pool_;  ///< one thread per worker
+  std::unique_ptr<detail::Collector> collector_;
   const Tasks tasks_;
   SacAgent agent_;
   Progress prog_;
@@ -687,23 +476,102 @@ class Training {
   double rollout_s_ = 0.0, update_s_ = 0.0, env_steps_ = 0.0, updates_here_ = 0.0;
 };
 
-}  // namespace
+/// The task of training episode i: the seed derived from the run's, and the map it draws from
+/// the split (or a generated map of that seed).
+detail::TaskOf training_tasks(std::vector<Task> train, std::uint64_t run_seed) {
+  return [train = std::move(train), run_seed](std::int64_t i) {
+    const std::uint64_t seed = derive_seed(run_seed, static_cast<std::uint64_t>(i));
+    if (train.empty())
+      return Task{fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)};
+    Task t = train[seed % train.size()];
+    t.seed = seed;
+    return t;
+  };
+}
 
-Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registry) {
-  policies::tune_allocator_for_torch();
+/// What a rank needs before it trains: the setup, the tasks and its navigators.
+struct Prepared {
+  Setup setup;
+  Tasks tasks;
+  std::vector<detail::Worker> workers;
+};
+
+Result<Prepared> prepare(const TrainOptions& o, const Registry& registry, bool writes) {
   auto setup = load_setup(o);
   if (!setup) return std::move(setup).error();
   auto tasks = make_tasks(o, setup->tp, setup->cfg);
   if (!tasks) return std::move(tasks).error();
-  if (auto r = prepare_run_dir(o); !r) return std::move(r).error();
-  auto workers = make_workers(setup->cfg, registry, setup->tp.threads);
+  if (writes)
+    if (auto r = prepare_run_dir(o); !r) return std::move(r).error();
+  auto workers = detail::make_workers(setup->cfg, registry, setup->tp.threads);
   if (!workers) return std::move(workers).error();
   set_torch_threads(static_cast<int>(setup->tp.torch_threads));
-  Training run(o, setup->tp, std::move(*workers), std::move(*tasks));
-  if (auto r = run.open(setup->cfg); !r) return std::move(r).error();
-  while (!run.done())
-    if (auto r = run.step(); !r) return std::move(r).error();
-  return run.finish();
+  return Prepared{std::move(*setup), std::move(*tasks), std::move(*workers)};
+}
+
+Result<void> status_of(const Result<Prepared>& p) {
+  if (!p) return p.error();
+  return ok();
+}
+
+}  // namespace
+
+Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registry) {
+  policies::tune_allocator_for_torch();
+  std::optional<detail::MpiJob> job;
+  if (o.mpi) {
+    if (!detail::mpi_built()) {
+      log::note("--mpi: this pegnav was built without MPI (apt-get install libopenmpi-dev "
+                "openmpi-bin, then configure again): running as one rank");
+    } else if (!detail::mpi_launched()) {
+      log::note("--mpi: not started by an MPI launcher (mpirun, mpiexec, srun): running as one "
+                "rank");
+    } else {
+      auto j = detail::MpiJob::start();
+      if (!j) return std::move(j).error();
+      job.emplace(std::move(*j));
+    }
+  }
+  const bool writes = !job || job->rank() == 0;
+  auto prepared = prepare(o, registry, writes);
+  if (!writes) {
+    // A rollout worker of rank 0's learner.
+    std::optional<SacAgent> agent;
+    if (prepared) agent.emplace(prepared->setup.tp.network(), prepared->setup.tp.sac(), o.seed);
+    const TrainParams tp = prepared ? prepared->setup.tp : TrainParams{};
+    auto served = job->serve(status_of(prepared),
+                             prepared ? std::move(prepared->workers) : std::vector<detail::Worker>{},
+                             agent ? &*agent : nullptr, tp);
+    if (!served) return std::move(served).error();
+    TrainSummary s;
+    s.writes = false;
+    return s;
+  }
+  if (job) {
+    if (auto r = job->gather_ready(status_of(prepared)); !r) return std::move(r).error();
+  } else if (!prepared) {
+    return std::move(prepared).error();
+  }
+  auto& p = *prepared;
+  auto task_of = training_tasks(p.tasks.train, o.seed);
+  auto collector = job ? job->collector(std::move(p.workers), std::move(task_of), p.setup.tp)
+                       : detail::threaded_collector(std::move(p.workers), std::move(task_of),
+                                                    p.setup.tp);
+  Training run(o, p.setup.tp, std::move(collector), std::move(p.tasks));
+  auto result = [&]() -> Result<TrainSummary> {
+    if (auto r = run.open(p.setup.cfg); !r) return std::move(r).error();
+    while (!run.done())
+      if (auto r = run.step(); !r) return std::move(r).error();
+    return run.finish();
+  }();
+  if (!result && job && job->ranks() > 1) {
+    // The other ranks may be rolling out or waiting for orders: rank 0's message, then the job
+    // ends.
+    log::error("train: " + result.error().message);
+    std::fflush(stderr);
+    detail::abort_mpi_job(2);
+  }
+  return result;
 }
 
 }  // namespace pegnav::train

@@ -113,6 +113,32 @@ TEST_CASE("replay files round-trip, sharing graphs", "[train][replay]") {
   CHECK(small->in_order()[1]->reward == a[4]->reward);
 }
 
+TEST_CASE("transitions encode to the replay file's bytes and back (pegnav train --mpi)",
+          "[train][replay]") {
+  TempFile f;
+  const auto ts = episode(4, 0.3f);
+  ReplayBuffer r(8);
+  for (const auto& t : ts) r.push(t);
+  REQUIRE(r.save(f.path).ok());
+  const auto bytes = encode_transitions(r.in_order());
+  std::ifstream in(f.path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(bytes == file);
+
+  auto back = decode_transitions(bytes);
+  REQUIRE(back.ok());
+  REQUIRE(back->size() == ts.size());
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    CHECK(same(*ts[i].state, *(*back)[i].state));
+    CHECK(ts[i].reward == (*back)[i].reward);
+  }
+  CHECK((*back)[0].next.get() == (*back)[1].state.get());
+  CHECK(decode_transitions(encode_transitions({})).ok());
+  auto torn = decode_transitions(bytes.substr(0, bytes.size() - 3));
+  REQUIRE_FALSE(torn.ok());
+  CHECK_THAT(torn.error().message, Catch::Contains("truncated in transition 3"));
+}
+
 TEST_CASE("replay files of version 1 (without oracle costs) still load", "[train][replay]") {
   TempFile f;
   ReplayBuffer r(8);

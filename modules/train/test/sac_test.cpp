@@ -171,6 +171,27 @@ TEST_CASE("SAC with a teacher learns the teacher's choice where rewards do not t
   }
 }
 
+TEST_CASE("actor weights move between agents bit for bit, and only between equal networks",
+          "[train][sac]") {
+  SacAgent a(tiny(), SacParams{}, 1), b(tiny(), SacParams{}, 2);
+  const auto state = star({3.0f, 1.0f, 2.0f});
+  REQUIRE(a.probabilities(*state) != b.probabilities(*state));
+  REQUIRE(b.set_actor_weights(a.actor_weights()).ok());
+  CHECK(a.probabilities(*state) == b.probabilities(*state));
+  CHECK(a.actor_weights() == b.actor_weights());
+
+  auto wide = tiny();
+  wide.embedding = 32;
+  SacAgent c(wide, SacParams{}, 1);
+  auto r = c.set_actor_weights(a.actor_weights());
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.error().message, Catch::Contains("other network sizes"));
+  const auto w = a.actor_weights();
+  CHECK_FALSE(b.set_actor_weights(w.substr(0, w.size() - 4)).ok());
+  CHECK_FALSE(b.set_actor_weights(w + "more").ok());
+  CHECK_FALSE(b.set_actor_weights({}).ok());
+}
+
 TEST_CASE("replay buffer overwrites the oldest transitions", "[train][replay]") {
   ReplayBuffer r(3);
   for (int i = 0; i < 5; ++i)

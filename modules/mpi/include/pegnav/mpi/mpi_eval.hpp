@@ -10,13 +10,10 @@
 #include <vector>
 
 #include "pegnav/core/result.hpp"
+#include "pegnav/mpi/comm.hpp"
 #include "pegnav/nav/eval.hpp"
 
 namespace pegnav::mpi {
-
-/// True when an MPI launcher started this process (Open MPI's mpirun, or a PMI/PMIx launcher
-/// such as srun), from the environment it sets.
-bool launched();
 
 /// What a rank did: rank 0 (`writes`) returns the run's results; the others none.
 struct EvalOutcome {

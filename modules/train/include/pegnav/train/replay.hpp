@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <random>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "pegnav/core/random.hpp"
@@ -52,5 +54,12 @@ class ReplayBuffer {
   std::size_t next_ = 0;
   std::vector<Transition> data_;
 };
+
+/// The bytes `ReplayBuffer::save` writes for `transitions` (in this order): also how `pegnav
+/// train --mpi` sends a rank's experience to the learner.
+std::string encode_transitions(std::span<const Transition* const> transitions);
+/// The transitions of such bytes; a truncated or corrupt message, or one whose graphs do not
+/// pass `validate`, is Errc::invalid_input with the reason.
+Result<std::vector<Transition>> decode_transitions(const std::string& bytes);
 
 }  // namespace pegnav::train

@@ -92,6 +92,11 @@ class SacAgent {
   Result<Progress> load_checkpoint(const std::string& file);
   /// The deployable weights file (the actor only), read by the learned plugin.
   Result<void> export_actor(const std::string& file) const;
+  /// The actor's weights as raw bytes (its tensors in order, each with its size), and back:
+  /// how `pegnav train --mpi` gives the ranks the learner's current policy, bit for bit.
+  /// Bytes of another network size are refused (Errc::invalid_input).
+  std::string actor_weights() const;
+  Result<void> set_actor_weights(const std::string& bytes);
 
  private:
   struct Impl;

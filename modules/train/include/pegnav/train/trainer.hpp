@@ -42,6 +42,7 @@ struct TrainParams {
   std::int64_t eval_every = 200;       ///< episodes between held-back evaluations (0: never)
   std::int64_t eval_episodes = 20;     ///< held-back episodes per evaluation
   std::int64_t checkpoint_every = 100; ///< episodes between checkpoints
+  std::string mpi_mode = "sync";       ///< with --mpi: sync or async (TrainOptions::mpi)
   // Data.
   std::string maps;                    ///< training maps folder (--maps overrides; empty: generator)
   std::int64_t holdout = 500;          ///< last N maps of the folder are never trained on
@@ -77,6 +78,10 @@ struct TrainParams {
             .in(1, 100000),
         param("checkpoint_every", &P::checkpoint_every, "episodes between checkpoints")
             .in(1, 1e9),
+        param("mpi_mode", &P::mpi_mode,
+              "with --mpi, sync: every batch spans all ranks (the threaded trainer's curves); "
+              "async: each rank gets new work and weights as soon as it returns a batch")
+            .one_of({"sync", "async"}),
         param("maps", &P::maps, "training maps folder (empty: the config's map source)"),
         param("holdout", &P::holdout,
               "the last N maps (natural order) are held back: the first half for the periodic "
@@ -151,6 +156,11 @@ struct TrainOptions {
   std::uint64_t seed = 0;
   std::vector<std::string> overrides;  ///< --set
   bool progress = true;
+  /// --mpi: rollouts on every rank of an MPI job, the learner on rank 0 (which alone writes
+  /// --out). `training.mpi_mode` sync gives the curves of the threaded trainer with ranks x
+  /// `training.threads` threads; async overlaps rollouts and learning. Without a launcher (or
+  /// without MPI in this build) the run is a single process, and says so.
+  bool mpi = false;
 };
 
 struct TrainSummary {
@@ -158,8 +168,14 @@ struct TrainSummary {
   /// This invocation's throughput: environment steps per second of rollout time, gradient
   /// updates per second of update time.
   double env_steps_per_s = 0.0, updates_per_s = 0.0;
+  /// Environment steps and updates per second of this invocation's wall time (rollouts,
+  /// learning, evaluations and checkpoints together): the throughput that scales with ranks.
+  double env_steps_per_wall_s = 0.0, updates_per_wall_s = 0.0;
   double best_eval_spl = -1.0;
   std::filesystem::path model;  ///< out/model.pt
+  /// False on the ranks of an MPI job other than 0: they wrote nothing and have no figures.
+  bool writes = true;
+  std::string traffic;  ///< with MPI: the bytes sent and received (a line), else empty
 };
 
 /// Runs (or resumes) a training run. Errors name the file or key at fault.
