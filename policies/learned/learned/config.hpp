@@ -34,6 +34,10 @@ struct NetworkConfig {
   /// network reads its `features` columns; 2: also the layout columns; 0: the paper's inputs
   /// only.
   std::int64_t planner_inputs = 0;
+  /// 1: a PointNet graph-level feature (a per-node MLP max-pooled over the graph) joined to
+  /// each node's own embedding, in place of the GAT layers and the node encoder (the paper's
+  /// Ours-PointNet, Table III; gat_layers and encoder_layers must be 0); 0: graph attention.
+  std::int64_t pointnet = 0;
 
   static auto fields() {
     using C = NetworkConfig;
@@ -53,7 +57,11 @@ struct NetworkConfig {
               "1: append the planner columns (roadmap distance, optimistic geodesic, "
               "excess, unknown part); 2: also the layout columns (unknown and occupied "
               "fractions around the node)")
-            .in(0, 2)};
+            .in(0, 2),
+        param("pointnet", &C::pointnet,
+              "1: a PointNet graph-level feature joined to the node embeddings in place of "
+              "graph attention (gat_layers and encoder_layers 0)")
+            .in(0, 1)};
   }
   Result<void> validate() const {
     const std::int64_t available = feature::count + planner_columns(planner_inputs);
@@ -62,6 +70,12 @@ struct NetworkConfig {
                         "features (" + std::to_string(features) + ") exceeds the " +
                             std::to_string(available) + " input columns" +
                             (planner_inputs ? "" : " (planner_inputs is 0)"));
+    if (pointnet == 1 && (gat_layers != 0 || encoder_layers != 0))
+      return make_error(Errc::invalid_input,
+                        "pointnet 1 replaces the graph attention: gat_layers and encoder_layers "
+                        "must be 0 (they are " +
+                            std::to_string(gat_layers) + " and " + std::to_string(encoder_layers) +
+                            ")");
     if (embedding % heads != 0)
       return make_error(Errc::invalid_input,
                         "embedding (" + std::to_string(embedding) +

@@ -71,12 +71,16 @@ struct GatLayerImpl : torch::nn::Module {
 };
 TORCH_MODULE(GatLayer);
 
-/// Neighbouring + frontier aggregation: node embeddings [B, N, E].
+/// Neighbouring + frontier aggregation: node embeddings [B, N, E]. With `pointnet` the
+/// neighbouring aggregation is h + relu(mix([p, max_nodes p])), p = point2(relu(point1(relu h)))
+/// a shared per-node MLP, then layer norm (no graph edges are read).
 struct GraphTrunkImpl : torch::nn::Module {
   explicit GraphTrunkImpl(const NetworkConfig& config);
   torch::Tensor forward(const GraphBatch& batch);
   torch::nn::Linear embed{nullptr};
   torch::nn::ModuleList gat, encoder, frontier;
+  torch::nn::Linear point1{nullptr}, point2{nullptr}, mix{nullptr};  ///< pointnet only
+  torch::nn::LayerNorm point_norm{nullptr};                          ///< pointnet only
 };
 TORCH_MODULE(GraphTrunk);
 

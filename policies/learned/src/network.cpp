@@ -160,10 +160,23 @@ GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c)
     encoder->push_back(EncoderLayer(c.embedding, c.heads));
   for (std::int64_t i = 0; i < c.frontier_layers; ++i)
     frontier->push_back(EncoderLayer(c.embedding, c.heads));
+  if (c.pointnet == 1) {
+    point1 = register_module("point1", torch::nn::Linear(c.embedding, c.embedding));
+    point2 = register_module("point2", torch::nn::Linear(c.embedding, c.embedding));
+    mix = register_module("mix", torch::nn::Linear(2 * c.embedding, c.embedding));
+    point_norm = register_module(
+        "point_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.embedding})));
+  }
 }
 
 torch::Tensor GraphTrunkImpl::forward(const GraphBatch& batch) {
   auto h = embed(batch.x);
+  if (point1) {
+    const auto p = point2(torch::relu(point1(torch::relu(h))));  // [B, N, E]
+    const auto g = std::get<0>(
+        p.masked_fill(batch.node_mask.unsqueeze(-1).logical_not(), -1e9).max(1));  // [B, E]
+    h = point_norm(h + torch::relu(mix(torch::cat({p, g.unsqueeze(1).expand_as(p)}, -1))));
+  }
   for (const auto& m : *gat) h = m->as<GatLayer>()->forward(h, batch.adjacency);
   for (const auto& m : *encoder) h = m->as<EncoderLayer>()->forward(h, batch.reach);
   if (!frontier->is_empty()) {
@@ -311,7 +324,7 @@ void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig&
   archive.write(format_key, c10::IValue(std::string(weights_format)));
   archive.write(config_key, torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
                                            c.frontier_layers, c.hops, c.features,
-                                           c.planner_inputs},
+                                           c.planner_inputs, c.pointnet},
                                           torch::kInt64));
 }
 
@@ -324,8 +337,9 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
                                                   "(format tag '" +
                                                   std::string(weights_format) + "' missing)");
   torch::Tensor t;
-  // 7 entries: files written before planner_inputs existed (planner_inputs 0).
-  if (!archive.try_read(config_key, t) || t.dim() != 1 || (t.size(0) != 7 && t.size(0) != 8) ||
+  // 7 entries: files written before planner_inputs existed (planner_inputs 0); 8: before
+  // pointnet (0).
+  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) < 7 || t.size(0) > 9 ||
       t.scalar_type() != torch::kInt64)
     return make_error(Errc::invalid_input, file + ": the network config record is missing or "
                                                   "malformed");
@@ -333,7 +347,8 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
   // validate().
   static constexpr const char* names[] = {"embedding",       "heads", "gat_layers",
                                           "encoder_layers",  "frontier_layers", "hops",
-                                          "features",        "planner_inputs"};
+                                          "features",        "planner_inputs",
+                                          "pointnet"};
   const auto v = t.accessor<std::int64_t, 1>();
   ParamBlock block;
   block.path = "network_config";

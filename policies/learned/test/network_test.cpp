@@ -86,6 +86,52 @@ TEST_CASE("actor and critic give one value per action node, independent of paddi
   CHECK(std::isfinite(logp.sum().item<float>()));
 }
 
+TEST_CASE("the PointNet trunk (Ours-PointNet) reads the whole graph without its edges",
+          "[learned][network]") {
+  auto c = small_config();
+  c.pointnet = 1;
+  REQUIRE_FALSE(c.validate().ok());  // still has attention layers
+  CHECK_THAT(c.validate().error().message, Catch::Contains("gat_layers and encoder_layers"));
+  c.gat_layers = 0;
+  c.encoder_layers = 0;
+  REQUIRE(c.validate().ok());
+  torch::manual_seed(5);
+  Actor actor(c);
+  PolicyInput a = test::random_graph(6, 3, 8);
+  const PolicyInput big = test::random_graph(25, 7, 9);
+  const PolicyInput* alone[] = {&a};
+  const PolicyInput* padded[] = {&a, &big};
+  torch::NoGradGuard ng;
+  const auto la = actor(make_batch(alone, 7, 3))[0];
+  const auto lp = actor(make_batch(padded, 7, 3))[0];
+  for (const auto i : a.action_indices)  // padding changes nothing (the max skips it)
+    CHECK(la[i].item<float>() == Approx(lp[i].item<float>()).margin(1e-4));
+  // Edges are not read; a path node's features are (through the graph-level feature).
+  PolicyInput no_edges = a;
+  no_edges.edges.clear();
+  const PolicyInput* ne[] = {&no_edges};
+  const auto ln = actor(make_batch(ne, 7, 3))[0];
+  PolicyInput moved = a;
+  moved.features(1, feature::goal_distance) += 5.0f;
+  const PolicyInput* mv[] = {&moved};
+  const auto lm = actor(make_batch(mv, 7, 3))[0];
+  bool changed = false;
+  for (const auto i : a.action_indices) {
+    CHECK(la[i].item<float>() == Approx(ln[i].item<float>()).margin(1e-5));
+    changed = changed || std::abs(la[i].item<float>() - lm[i].item<float>()) > 1e-4;
+  }
+  CHECK(changed);
+  // Its weights file rebuilds it.
+  const auto dir = temp_dir("pointnet");
+  REQUIRE(save_actor(actor, (dir / "p.pt").string()).ok());
+  auto loaded = load_actor((dir / "p.pt").string());
+  REQUIRE(loaded.ok());
+  CHECK((*loaded)->config == c);
+  const auto lb = (*loaded)(make_batch(alone, 7, 3))[0];
+  for (const auto i : a.action_indices) CHECK(la[i].item<float>() == lb[i].item<float>());
+  fs::remove_all(dir);
+}
+
 TEST_CASE("network gradients match finite differences", "[learned][network][gradient]") {
   torch::manual_seed(1);
   Actor actor(small_config());

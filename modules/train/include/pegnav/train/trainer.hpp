@@ -57,7 +57,7 @@ struct TrainParams {
   std::string oracle_target = "choice";
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
-               frontier_layers = 1, hops = 7, planner_inputs = 0;
+               frontier_layers = 1, hops = 7, planner_inputs = 0, pointnet = 0;
 
   static auto fields() {
     using P = TrainParams;
@@ -122,7 +122,11 @@ struct TrainParams {
         param("planner_inputs", &P::planner_inputs,
               "1: the network also reads the planner columns, 2: and the layout columns "
               "(learned/planner_inputs.hpp)")
-            .in(0, 2)};
+            .in(0, 2),
+        param("pointnet", &P::pointnet,
+              "1: PointNet graph-level features in place of graph attention (Table III's "
+              "Ours-PointNet; gat_layers and encoder_layers 0)")
+            .in(0, 1)};
   }
   Result<void> validate() const { return network().validate(); }
   learned::NetworkConfig network() const {
@@ -134,6 +138,7 @@ struct TrainParams {
     c.frontier_layers = frontier_layers;
     c.hops = hops;
     c.planner_inputs = planner_inputs;
+    c.pointnet = pointnet;
     c.features = feature::count + learned::planner_columns(planner_inputs);
     return c;
   }
