@@ -491,73 +491,157 @@ Result<Scenario> generate_dungeon(Difficulty difficulty, std::uint64_t seed,
   return s;
 }
 
+namespace {
+
+/// The tunnel network's lattice: nodes are corridor squares `corridor` tiles wide, `pitch` =
+/// 2 * corridor tiles apart (so rock between parallel tunnels is as thick as a tunnel), joined
+/// by the edges of a spanning tree.
+struct TunnelLattice {
+  int nx = 0, ny = 0, pitch = 0, c = 0, x0 = 0, y0 = 0;
+  int id(int i, int j) const { return j * nx + i; }
+  int size() const { return nx * ny; }
+  int tile_x(int n) const { return x0 + pitch * (n % nx); }
+  int tile_y(int n) const { return y0 + pitch * (n / nx); }
+};
+
+/// Tree distances (edges) from `from`; -1 where unreachable.
+std::vector<int> tree_distances(const std::vector<std::vector<int>>& tree, int from) {
+  std::vector<int> d(tree.size(), -1);
+  std::vector<int> queue{from};
+  d[static_cast<std::size_t>(from)] = 0;
+  for (std::size_t k = 0; k < queue.size(); ++k)
+    for (const int m : tree[static_cast<std::size_t>(queue[k])])
+      if (d[static_cast<std::size_t>(m)] < 0) {
+        d[static_cast<std::size_t>(m)] = d[static_cast<std::size_t>(queue[k])] + 1;
+        queue.push_back(m);
+      }
+  return d;
+}
+
+}  // namespace
+
 Result<Scenario> generate_tunnel(std::uint64_t seed, const GeneratorParams& p, int goal_count) {
   if (auto v = p.validate(); !v) return std::move(v).error();
-  if (goal_count < 1 || goal_count > 16)
+  if (goal_count < 2 || goal_count > 16)
     return make_error(Errc::invalid_input, "generate_tunnel: goal_count " +
-                                               std::to_string(goal_count) + " not in [1, 16]");
+                                               std::to_string(goal_count) + " not in [2, 16]");
   std::mt19937_64 rng(derive_seed(seed ^ tunnel_salt));
   Layout layout(p);
-  const int c = p.corridor;
-  // A snake from the left to the right edge: horizontal runs joined by vertical runs, each on
-  // the even lattice, with small side chambers that make local dead ends.
-  int x = layout.lo_x;
-  int y = layout.lo_y + even_offset(rng, layout.hi_y - layout.lo_y - c);
-  const int start_x = x, start_y = y;
-  while (x < layout.hi_x - c) {
-    const int run = std::min(2 * uniform_int(rng, 2, 4), layout.hi_x - c - x);
-    layout.map.carve({x, y, run + c, c});
-    x += run;
-    const int span = layout.hi_y - layout.lo_y - c;
-    const int ny = layout.lo_y + even_offset(rng, span);
-    layout.map.carve({x, std::min(y, ny), c, std::abs(ny - y) + c});
-    if (bernoulli(rng, 0.35)) {
-      const int w = uniform_int(rng, 3, 5), h = uniform_int(rng, 3, 5);
-      const Rect room{x - w / 2, ny + (bernoulli(rng, 0.5) ? c : -h), w, h};
-      if (room.x >= layout.lo_x && room.y >= layout.lo_y && room.x + w <= layout.hi_x &&
-          room.y + h <= layout.hi_y)
-        layout.map.carve(room);
+  TunnelLattice L;
+  L.c = p.corridor;
+  L.pitch = 2 * p.corridor;
+  L.x0 = layout.lo_x;
+  L.y0 = layout.lo_y;
+  L.nx = (layout.hi_x - layout.lo_x - L.c) / L.pitch + 1;
+  L.ny = (layout.hi_y - layout.lo_y - L.c) / L.pitch + 1;
+  if (L.nx < 3 || L.ny < 3)
+    return make_error(Errc::invalid_input, "generate_tunnel: the map holds a lattice of " +
+                                               std::to_string(L.nx) + " x " +
+                                               std::to_string(L.ny) +
+                                               " tunnel nodes; at least 3 x 3 are needed");
+  // A spanning tree by randomised depth-first search: long winding tunnels with junctions.
+  std::vector<std::vector<int>> tree(static_cast<std::size_t>(L.size()));
+  {
+    std::vector<char> seen(static_cast<std::size_t>(L.size()), 0);
+    std::vector<int> stack{static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(L.size())))};
+    seen[static_cast<std::size_t>(stack.back())] = 1;
+    while (!stack.empty()) {
+      const int n = stack.back(), i = n % L.nx, j = n / L.nx;
+      std::vector<int> next;
+      for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int a = i + di, b = j + dj;
+        if (a >= 0 && b >= 0 && a < L.nx && b < L.ny && !seen[static_cast<std::size_t>(L.id(a, b))])
+          next.push_back(L.id(a, b));
+      }
+      if (next.empty()) {
+        stack.pop_back();
+        continue;
+      }
+      const int m = next[uniform_index(rng, next.size())];
+      seen[static_cast<std::size_t>(m)] = 1;
+      tree[static_cast<std::size_t>(n)].push_back(m);
+      tree[static_cast<std::size_t>(m)].push_back(n);
+      stack.push_back(m);
     }
-    y = ny;
+  }
+  // The targets: each a draw among the nodes 7 to 23 edges (about 90 to 300 m at the default
+  // sizes) from the previous one and at least 7 from every other; the farthest when none is.
+  std::vector<int> targets{static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(L.size())))};
+  while (static_cast<int>(targets.size()) < goal_count) {
+    const auto from_last = tree_distances(tree, targets.back());
+    std::vector<int> nearest(static_cast<std::size_t>(L.size()), L.size());
+    for (const int t : targets) {
+      const auto d = tree_distances(tree, t);
+      for (std::size_t k = 0; k < d.size(); ++k) nearest[k] = std::min(nearest[k], d[k]);
+    }
+    std::vector<int> good;
+    int best = -1;
+    for (int n = 0; n < L.size(); ++n) {
+      const int d = from_last[static_cast<std::size_t>(n)], e = nearest[static_cast<std::size_t>(n)];
+      if (d >= 7 && d <= 23 && e >= 7) good.push_back(n);
+      if (e > 0 && (best < 0 || e > nearest[static_cast<std::size_t>(best)])) best = n;
+    }
+    if (best < 0) return make_error(Errc::internal, "generate_tunnel: no node for a target");
+    targets.push_back(good.empty() ? best : good[uniform_index(rng, good.size())]);
+  }
+  // The main tunnel: the tree paths joining the targets (a tree's paths 1-2, 2-3, ..., N-1);
+  // off it, side galleries: most branches of the tree, kept to a random depth of 1-5 nodes.
+  std::vector<char> keep(static_cast<std::size_t>(L.size()), 0);
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const int a = targets[k], b = targets[(k + 1) % targets.size()];
+    const auto d = tree_distances(tree, b);
+    for (int n = a; n != b;) {  // down the distances to b
+      keep[static_cast<std::size_t>(n)] = 1;
+      for (const int m : tree[static_cast<std::size_t>(n)])
+        if (d[static_cast<std::size_t>(m)] == d[static_cast<std::size_t>(n)] - 1) {
+          n = m;
+          break;
+        }
+    }
+    keep[static_cast<std::size_t>(b)] = 1;
+  }
+  std::vector<char> main = keep;
+  for (int n = 0; n < L.size(); ++n) {
+    if (!main[static_cast<std::size_t>(n)]) continue;
+    for (const int m : tree[static_cast<std::size_t>(n)]) {
+      if (main[static_cast<std::size_t>(m)] || !bernoulli(rng, 0.85)) continue;
+      // Depth-limited walk into the branch, one child per node: a gallery, not a bush.
+      int prev = n, cur = m;
+      for (int depth = uniform_int(rng, 1, 5); depth > 0; --depth) {
+        keep[static_cast<std::size_t>(cur)] = 1;
+        std::vector<int> onward;
+        for (const int q : tree[static_cast<std::size_t>(cur)])
+          if (q != prev && !main[static_cast<std::size_t>(q)]) onward.push_back(q);
+        if (onward.empty()) break;
+        prev = cur;
+        cur = onward[uniform_index(rng, onward.size())];
+      }
+    }
+  }
+  for (int n = 0; n < L.size(); ++n) {
+    if (!keep[static_cast<std::size_t>(n)]) continue;
+    layout.map.carve({L.tile_x(n), L.tile_y(n), L.c, L.c});
+    for (const int m : tree[static_cast<std::size_t>(n)])
+      if (m > n && keep[static_cast<std::size_t>(m)])
+        layout.map.carve({std::min(L.tile_x(n), L.tile_x(m)), std::min(L.tile_y(n), L.tile_y(m)),
+                          std::abs(L.tile_x(n) - L.tile_x(m)) + L.c,
+                          std::abs(L.tile_y(n) - L.tile_y(m)) + L.c});
   }
   Scenario s;
   s.map_id = "generated:tunnel:" + std::to_string(seed);
   s.ground_truth = layout.render();
-  const Point2 start = tile_centre(p, start_x, start_y);
+  // A target is the centre of its corridor square (the corner between its tiles).
+  auto centre = [&](int n) {
+    return Point2{(L.tile_x(n) * p.tile + L.c * p.tile / 2) * p.resolution,
+                  (L.tile_y(n) * p.tile + L.c * p.tile / 2) * p.resolution};
+  };
+  const Point2 start = centre(targets.front());
   if (!block_free(s.ground_truth, start, p.block))
     return make_error(Errc::internal, "generate_tunnel: the start block is not free");
   s.start = Pose2{start.x, start.y, 0.0};
-  // Goals at i / n of the largest geodesic distance, so that they are visited in order.
-  const DistanceField field = geodesic_field(s.ground_truth, start, 0.0);
-  struct Candidate {
-    Point2 p;
-    double d;
-  };
-  std::vector<Candidate> cands;
-  double dmax = 0.0;
-  for (int ty = 0; ty < layout.map.height(); ++ty)
-    for (int tx = 0; tx < layout.map.width(); ++tx) {
-      if (!layout.map.free(tx, ty)) continue;
-      const Point2 q = tile_centre(p, tx, ty);
-      const double d = field.at(s.ground_truth.to_cell(q));
-      if (!std::isfinite(d) || !block_free(s.ground_truth, q, p.block)) continue;
-      cands.push_back({q, d});
-      dmax = std::max(dmax, d);
-    }
-  for (int i = 1; i <= goal_count; ++i) {
-    const double want = dmax * i / goal_count;
-    const Candidate* best = nullptr;
-    for (const auto& cand : cands) {
-      bool clash = blocks_overlap(s.ground_truth, cand.p, start, p.block);
-      for (const auto& g : s.goals)
-        clash = clash || blocks_overlap(s.ground_truth, cand.p, g, p.block);
-      if (clash) continue;
-      if (!best || std::abs(cand.d - want) < std::abs(best->d - want)) best = &cand;
-    }
-    if (!best)
-      return make_error(Errc::internal, "generate_tunnel: no room for goal " + std::to_string(i));
-    s.goals.push_back(best->p);
-  }
+  // Visited in turn, ending where the robot started: 1 -> 2, ..., N-1 -> N, N -> 1.
+  for (std::size_t k = 1; k < targets.size(); ++k) s.goals.push_back(centre(targets[k]));
+  s.goals.push_back(start);
   return s;
 }
 

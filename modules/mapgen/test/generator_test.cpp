@@ -137,29 +137,52 @@ TEST_CASE("bad generator parameters are refused with the field named", "[mapgen]
   CHECK_FALSE(z.validate());
 }
 
-TEST_CASE("tunnels hold goals in order of geodesic distance", "[mapgen]") {
-  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+TEST_CASE("tunnel networks: targets in a cycle, long legs, junctions and dead ends",
+          "[mapgen]") {
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
     INFO("seed " << seed);
-    auto s = generate_tunnel(seed, {}, 4);
+    auto s = generate_tunnel(seed, {}, 3);
     REQUIRE(s);
-    REQUIRE(s->goals.size() == 4);
+    REQUIRE(s->goals.size() == 3);
     CHECK(s->map_id == "generated:tunnel:" + std::to_string(seed));
-    const auto field = geodesic_field(s->ground_truth, s->start.position());
-    double last = 0.0;
+    // Legs 1 -> 2 -> 3 -> 1: the last goal is the start, every leg is long.
+    CHECK(s->goals.back().x == s->start.x);
+    CHECK(s->goals.back().y == s->start.y);
+    Point2 from = s->start.position();
     for (const auto& g : s->goals) {
       CHECK(block_free(s->ground_truth, g));
-      const double d = field.at(s->ground_truth.to_cell(g));
-      REQUIRE(field.reachable(s->ground_truth.to_cell(g)));
-      CHECK(d > last);
-      last = d;
+      const auto leg = shortest_path_length(s->ground_truth, from, g);
+      REQUIRE(leg);
+      CHECK(*leg > 60.0);
+      from = g;
     }
-    // A tunnel crosses the map: the last goal is far from the start.
-    CHECK(last > 0.5 * s->ground_truth.extent_x());
-    auto again = generate_tunnel(seed, {}, 4);
+    // Junctions (a free tile with free tiles on 3 sides) and dead ends (1 side), on the 16-cell
+    // tiles the generator carves.
+    const auto& g = s->ground_truth;
+    const int tile = GeneratorParams{}.tile;
+    auto free_tile = [&](int tx, int ty) {
+      return tx >= 0 && ty >= 0 && (tx + 1) * tile <= g.width() && (ty + 1) * tile <= g.height() &&
+             g.at(CellIndex{tx * tile, ty * tile}) == Cell::free;
+    };
+    int junctions = 0, dead_ends = 0;
+    // The lattice's corridor squares (2 x 2 tiles, 4 tiles apart from the 2-tile margin): how
+    // many of a square's four sides are open.
+    for (int ty = 2; ty + 2 <= g.height() / tile; ty += 4)
+      for (int tx = 2; tx + 2 <= g.width() / tile; tx += 4) {
+        if (!free_tile(tx, ty)) continue;
+        const int open = free_tile(tx + 2, ty) + free_tile(tx - 1, ty) + free_tile(tx, ty + 2) +
+                         free_tile(tx, ty - 1);
+        junctions += open >= 3;
+        dead_ends += open == 1;
+      }
+    CHECK(junctions >= 1);
+    CHECK(dead_ends >= 3);  // the side galleries' ends, beyond the targets
+    auto again = generate_tunnel(seed, {}, 3);
     REQUIRE(again);
     CHECK(again->ground_truth.cells() == s->ground_truth.cells());
   }
-  CHECK_FALSE(generate_tunnel(0, {}, 0));
+  CHECK_FALSE(generate_tunnel(0, {}, 1));
+  CHECK_FALSE(generate_tunnel(0, {}, 17));
 }
 
 TEST_CASE("maps are pinned: the same bytes on every standard library", "[mapgen]") {

@@ -20,8 +20,9 @@ class DungeonGenerator {
 
   struct Params {
     std::string difficulty = "complex";
-    /// `tunnel`: a long tunnel-like map with `tunnel_goals` targets visited in sequence (the
-    /// paper's multi-target tunnel task); `difficulty` is then not used.
+    /// `tunnel`: a tunnel network (junctions, side galleries, dead ends) with `tunnel_goals`
+    /// targets visited in sequence and back to the first, where the robot starts (the
+    /// paper's multi-target tunnel task, Table V); `difficulty` is then not used.
     std::string family = "dungeon";
     int tunnel_goals = 3;
     int width = GeneratorParams{}.width;
@@ -32,10 +33,12 @@ class DungeonGenerator {
           param("difficulty", &Params::difficulty, "dataset level the map imitates")
               .one_of({"easy", "medium", "complex"}),
           param("family", &Params::family,
-                "dungeon: rooms and corridors of the level; tunnel: a long tunnel with "
+                "dungeon: rooms and corridors of the level; tunnel: a tunnel network with "
                 "tunnel_goals targets in sequence")
               .one_of({"dungeon", "tunnel"}),
-          param("tunnel_goals", &Params::tunnel_goals, "targets of a tunnel task").in(1, 20),
+          param("tunnel_goals", &Params::tunnel_goals,
+                "targets of a tunnel task: legs 1 -> 2, ..., N -> 1 (the robot starts at 1)")
+              .in(2, 16),
           param("width", &Params::width, "map width, cells").in(64, 8192),
           param("height", &Params::height, "map height, cells").in(64, 8192),
           param("resolution", &Params::resolution, "metres per cell").in(0.001, 10.0)};

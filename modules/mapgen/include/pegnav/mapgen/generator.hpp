@@ -134,9 +134,14 @@ struct GeneratorParams {
 Result<Scenario> generate_dungeon(Difficulty difficulty, std::uint64_t seed,
                                   const GeneratorParams& params = {});
 
-/// A long winding tunnel (corridor with side chambers) from the left edge to the right one,
-/// with `goal_count` goals at increasing geodesic distance from the start along it, for
-/// multi-target tasks. `map_id` is `generated:tunnel:<seed>`.
+/// A tunnel network for the multi-target task (the paper's Table V): corridors `corridor`
+/// tiles wide on a lattice of nodes 2 * corridor tiles apart, joined by a random spanning tree
+/// (randomised depth-first search), of which only the main tunnel (the tree paths between the
+/// targets) and side galleries off it (branches kept 1-5 nodes deep, dead ends) are carved: a
+/// robot can take a wrong turn at every junction. `goal_count` targets (2-16), each 7-23
+/// lattice edges (about 90-300 m at the default sizes) along the tunnel from the previous one
+/// when the lattice allows; the robot starts at target 1 and the goals are targets 2, ..., N
+/// and then 1 again (legs 1 -> 2, ..., N -> 1). `map_id` is `generated:tunnel:<seed>`.
 Result<Scenario> generate_tunnel(std::uint64_t seed, const GeneratorParams& params = {},
                                  int goal_count = 3);
 
