@@ -178,5 +178,17 @@ bool sweep_collides(const OccupancyGrid& grid, Point2 a, Point2 b, double radius
   return false;
 }
 
+std::vector<Point2> retrace(std::span<const Pose2> trajectory, Point2 robot, double length) {
+  std::vector<Point2> back{robot};
+  double travelled = 0.0;
+  for (auto it = trajectory.rbegin(); it != trajectory.rend() && travelled < length; ++it) {
+    const Point2 q = it->position();
+    if (distance(q, back.back()) < 0.2) continue;
+    travelled += distance(q, back.back());
+    back.push_back(q);
+  }
+  return back;
+}
+
 PEGNAV_ABI_NAMESPACE_END
 }  // namespace pegnav

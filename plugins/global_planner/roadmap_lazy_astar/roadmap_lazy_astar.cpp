@@ -190,16 +190,7 @@ Result<std::optional<GlobalPlan>> RoadmapLazyAstar::recover(const PlanningContex
   if (ctx.recovering || p_.retreat_length <= 0.0) return none();
 
   // Retrace the robot's own (collision-free) trajectory out of the corner it got wedged in.
-  GlobalPlan back;
-  back.points.push_back(ctx.robot.position());
-  double length = 0.0;
-  for (auto it = ctx.trajectory.rbegin();
-       it != ctx.trajectory.rend() && length < p_.retreat_length; ++it) {
-    const Point2 q = it->position();
-    if (distance(q, back.points.back()) < 0.2) continue;
-    length += distance(q, back.points.back());
-    back.points.push_back(q);
-  }
+  GlobalPlan back{retrace(ctx.trajectory, ctx.robot.position(), p_.retreat_length)};
   if (back.points.size() < 2) return none();
   return std::optional<GlobalPlan>(std::move(back));
 }

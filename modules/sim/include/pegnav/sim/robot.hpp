@@ -1,6 +1,9 @@
 #pragma once
 /// Differential-drive robot model and disc collision checks against an occupancy grid.
 
+#include <span>
+#include <vector>
+
 #include "pegnav/core/grid.hpp"
 #include "pegnav/core/result.hpp"
 #include "pegnav/core/types.hpp"
@@ -40,6 +43,12 @@ bool disc_collides(const OccupancyGrid& grid, Point2 p, double radius, bool unkn
 /// it may reach, with the same strict "< radius" overlap as `disc_collides`.
 bool sweep_collides(const OccupancyGrid& grid, Point2 a, Point2 b, double radius,
                     bool unknown_blocks = false);
+
+/// The way back along the robot's own poses (oldest first, the current one last) from `robot`
+/// for about `length` metres: `robot`, then the earlier positions, skipping those less than
+/// 0.2 m from the last kept one. Collision-free where the robot has driven; what the global
+/// planners retreat along when the controller is stuck. One point when there is no way back.
+std::vector<Point2> retrace(std::span<const Pose2> trajectory, Point2 robot, double length);
 
 PEGNAV_ABI_NAMESPACE_END
 }  // namespace pegnav
