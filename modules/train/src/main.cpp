@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
       ->excludes(quiet_flag);
   auto* curves = app.add_option("--curves-of", curves_of,
                                 "instead of training: mean ± std curves over these run "
-                                "directories (seeds), written to --out")
+                                "directories (seeds), written to --out; LABEL=DIR,DIR,... "
+                                "per method puts several methods in one figure")
                      ->excludes(cfg);
   app.add_option("--window", window, "with --curves-of: episodes per point")
       ->check(CLI::PositiveNumber)
@@ -50,8 +51,32 @@ int main(int argc, char** argv) {
   log::set_sink(log::stderr_sink());
   log::set_level(quiet ? log::Level::error : verbose ? log::Level::debug : log::Level::note);
   if (!curves_of.empty()) {
-    std::vector<std::filesystem::path> runs(curves_of.begin(), curves_of.end());
-    if (auto r = train::write_curves(runs, out, window); !r) {
+    // LABEL=DIR,DIR,... names a method's runs (several methods: one figure); plain DIRs are
+    // the runs of one.
+    std::vector<train::CurveGroup> groups;
+    std::vector<std::filesystem::path> runs;
+    for (const auto& c : curves_of) {
+      const auto eq = c.find('=');
+      if (eq == std::string::npos) {
+        runs.emplace_back(c);
+        continue;
+      }
+      train::CurveGroup g{c.substr(0, eq), {}};
+      for (std::size_t pos = eq + 1; pos <= c.size();) {
+        const auto comma = std::min(c.find(',', pos), c.size());
+        if (comma > pos) g.runs.emplace_back(c.substr(pos, comma - pos));
+        pos = comma + 1;
+      }
+      groups.push_back(std::move(g));
+    }
+    if (!groups.empty() && !runs.empty()) {
+      log::error("train: --curves-of: give every run as LABEL=DIR,... or none (mixed: " +
+                 runs.front().string() + ")");
+      return 2;
+    }
+    if (auto r = groups.empty() ? train::write_curves(runs, out, window)
+                                : train::write_curves(groups, out, window);
+        !r) {
       log::error("train: " + r.error().message);
       return 2;
     }

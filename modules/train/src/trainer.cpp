@@ -106,10 +106,17 @@ Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* h
 
 }  // namespace
 
-Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out,
-                          std::int64_t window) {
-  if (runs.empty()) return make_error(Errc::invalid_input, "no run directory given");
-  if (window < 1) return make_error(Errc::invalid_input, "curves window must be >= 1");
+namespace {
+
+/// One method's windowed curves: mean ± std over its runs, or with a single run the spread of
+/// the episodes within each window (the paper's Fig. 3 band is over runs).
+struct GroupCurves {
+  viz::Series reward, steps;
+  std::vector<std::string> rows;  ///< curves.csv lines without the method column
+};
+
+Result<GroupCurves> group_curves(const std::vector<fs::path>& runs, std::int64_t window,
+                                 const std::string& label) {
   // Per run: windowed means; then mean ± std over runs per window.
   std::vector<std::map<std::int64_t, std::array<double, 3>>> per_run;
   std::map<std::int64_t, std::array<double, 2>> within;  // of the last run read
@@ -134,17 +141,10 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
     }
     per_run.push_back(std::move(means));
   }
-  // One run: the band is the spread of the episodes within each window; several runs: the
-  // spread of the runs' window means (the paper's Fig. 3).
   const bool single = runs.size() == 1;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  std::ofstream csv(out / run_files::curves_csv);
-  if (!csv) return make_error(Errc::io, (out / run_files::curves_csv).string() + ": cannot be written");
-  csv << "episode,reward_mean,reward_std,steps_mean,steps_std,success_mean,runs\n";
-  // (with one run, the std columns are the spread of the episodes within the window)
-  viz::Series reward{fmt::format("{} run{}", runs.size(), runs.size() > 1 ? "s" : ""), {}, {}, {}};
-  viz::Series steps = reward;
+  GroupCurves g;
+  g.reward = viz::Series{label, {}, {}, {}};
+  g.steps = g.reward;
   for (const auto& [w, unused] : per_run.front()) {
     std::vector<std::array<double, 3>> vals;
     for (const auto& r : per_run)
@@ -152,7 +152,7 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
     const double n = static_cast<double>(vals.size());
     std::array<double, 3> mean{}, var{};
     for (const auto& v : vals)
-      for (int k = 0; k < 3; ++k) mean[static_cast<std::size_t>(k)] += v[static_cast<std::size_t>(k)] / n;
+      for (std::size_t k = 0; k < 3; ++k) mean[k] += v[k] / n;
     for (const auto& v : vals)
       for (std::size_t k = 0; k < 3; ++k) var[k] += (v[k] - mean[k]) * (v[k] - mean[k]) / n;
     if (single) {
@@ -160,20 +160,67 @@ Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out
       var[1] = within[w][1] * within[w][1];
     }
     const double episode = static_cast<double>((w + 1) * window);
-    csv << fmt::format("{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{}\n", (w + 1) * window, mean[0],
-                       std::sqrt(var[0]), mean[1], std::sqrt(var[1]), mean[2], vals.size());
-    reward.x.push_back(episode);
-    reward.mean.push_back(mean[0]);
-    reward.std.push_back(std::sqrt(var[0]));
-    steps.x.push_back(episode);
-    steps.mean.push_back(mean[1]);
-    steps.std.push_back(std::sqrt(var[1]));
+    g.rows.push_back(fmt::format("{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{}", (w + 1) * window,
+                                 mean[0], std::sqrt(var[0]), mean[1], std::sqrt(var[1]), mean[2],
+                                 vals.size()));
+    g.reward.x.push_back(episode);
+    g.reward.mean.push_back(mean[0]);
+    g.reward.std.push_back(std::sqrt(var[0]));
+    g.steps.x.push_back(episode);
+    g.steps.mean.push_back(mean[1]);
+    g.steps.std.push_back(std::sqrt(var[1]));
   }
+  return g;
+}
+
+Result<void> write_groups(const std::vector<CurveGroup>& groups, const fs::path& out,
+                          std::int64_t window, bool method_column) {
+  if (groups.empty()) return make_error(Errc::invalid_input, "no run directory given");
+  if (window < 1) return make_error(Errc::invalid_input, "curves window must be >= 1");
+  std::vector<GroupCurves> curves;
+  for (const auto& g : groups) {
+    if (g.runs.empty())
+      return make_error(Errc::invalid_input, "curves: '" + g.label + "' names no run directory");
+    auto c = group_curves(g.runs, window, g.label);
+    if (!c) return std::move(c).error();
+    curves.push_back(std::move(*c));
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  std::ofstream csv(out / run_files::curves_csv);
+  if (!csv) return make_error(Errc::io, (out / run_files::curves_csv).string() + ": cannot be written");
+  // (with one run, the std columns are the spread of the episodes within the window)
+  csv << "episode,reward_mean,reward_std,steps_mean,steps_std,success_mean,runs"
+      << (method_column ? ",method\n" : "\n");
+  std::vector<viz::Series> reward, steps;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    for (const auto& row : curves[i].rows) {
+      csv << row;
+      if (method_column) csv << ',' << csv::field(groups[i].label);
+      csv << '\n';
+    }
+    reward.push_back(std::move(curves[i].reward));
+    steps.push_back(std::move(curves[i].steps));
+  }
+  const bool single = groups.size() == 1 && groups.front().runs.size() == 1;
   const std::string band = single ? "window mean ± std" : "mean ± std over runs";
   return viz::write_plot_png(
-      {viz::Panel{"Episode reward (" + band + ")", "episodes", "reward", {reward}},
-       viz::Panel{"Steps per episode (" + band + ")", "episodes", "steps", {steps}}},
+      {viz::Panel{"Episode reward (" + band + ")", "episodes", "reward", std::move(reward)},
+       viz::Panel{"Steps per episode (" + band + ")", "episodes", "steps", std::move(steps)}},
       out / run_files::curves_png);
+}
+
+}  // namespace
+
+Result<void> write_curves(const std::vector<fs::path>& runs, const fs::path& out,
+                          std::int64_t window) {
+  const std::string label = fmt::format("{} run{}", runs.size(), runs.size() > 1 ? "s" : "");
+  return write_groups({CurveGroup{label, runs}}, out, window, false);
+}
+
+Result<void> write_curves(const std::vector<CurveGroup>& groups, const fs::path& out,
+                          std::int64_t window) {
+  return write_groups(groups, out, window, true);
 }
 
 namespace {

@@ -156,6 +156,21 @@ TEST_CASE("train: a short run writes checkpoints, model, curves, and --resume co
     REQUIRE(write_curves({o.out, o.out}, d.path / "curves", 2).ok());
     CHECK(rows(d.path / "curves" / run_files::curves_csv) == 3);
     CHECK(fs::exists(d.path / "curves" / run_files::curves_png));
+    // Several methods in one figure: their rows one after the other, each with its name.
+    REQUIRE(write_curves({CurveGroup{"A", {o.out, o.out}}, CurveGroup{"B, seeds", {o.out}}},
+                         d.path / "fig3", 2)
+                .ok());
+    CHECK(rows(d.path / "fig3" / run_files::curves_csv) == 6);
+    std::ifstream in(d.path / "fig3" / run_files::curves_csv);
+    std::string header, line, last;
+    std::getline(in, header);
+    CHECK(header == "episode,reward_mean,reward_std,steps_mean,steps_std,success_mean,runs,method");
+    std::getline(in, line);
+    CHECK(line.substr(line.rfind(',') + 1) == "A");
+    while (std::getline(in, line)) last = line;
+    CHECK(last.ends_with(",\"B, seeds\""));
+    CHECK(fs::exists(d.path / "fig3" / run_files::curves_png));
+    CHECK_FALSE(write_curves({CurveGroup{"empty", {}}}, d.path / "x", 2).ok());
   }
 }
 

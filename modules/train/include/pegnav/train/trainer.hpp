@@ -211,4 +211,14 @@ inline constexpr const char* eval_csv_header = "episode,updates,episodes,sr,spl,
 Result<void> write_curves(const std::vector<std::filesystem::path>& runs,
                           const std::filesystem::path& out, std::int64_t window = 50);
 
+/// The runs (seeds) of one method, and its name in a figure.
+struct CurveGroup {
+  std::string label;
+  std::vector<std::filesystem::path> runs;
+};
+/// Several methods in one figure (the paper's Fig. 3): each group's mean ± std over its runs as
+/// one series of both panels; DIR/curves.csv has the columns above plus `method`.
+Result<void> write_curves(const std::vector<CurveGroup>& groups, const std::filesystem::path& out,
+                          std::int64_t window = 50);
+
 }  // namespace pegnav::train
