@@ -47,7 +47,7 @@ class LearnedPolicy {
               .in(1, 64),
           param("decision_interval", &Params::decision_interval,
                 "metres driven before a new choice replaces the previous waypoint while that "
-                "is still a frontier (0: choose anew at every call)")
+                "is still a frontier and the robot moves (0: choose anew at every call)")
               .in(0.0, 1e4)};
     }
   };

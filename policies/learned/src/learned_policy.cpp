@@ -25,6 +25,7 @@ struct LearnedPolicy::Impl {
   double interval = 0.0;
   RoadmapVertex target = no_vertex;  ///< the waypoint chosen last (decision_interval > 0)
   double chosen_at = 0.0;            ///< odometry when it was chosen
+  double asked_at = -1.0;            ///< odometry at the last call
 };
 
 void tune_allocator_for_torch() {
@@ -91,8 +92,14 @@ std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const
 Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext& ctx) {
   Impl& m = *impl_;
   // Keep the previous waypoint until decision_interval metres are driven (the cadence the
-  // policy was trained at), as long as it is still an action node.
-  if (m.interval > 0.0 && ctx.state && m.target != no_vertex &&
+  // policy was trained at), as long as it is still an action node and the robot moved since
+  // the last call: a robot that stands still is at the waypoint (a controller stops within
+  // its tolerance of it, where the node can still be offered) or cannot go on, and keeping
+  // the waypoint then would ask again at every step without moving.
+  const double travelled = ctx.state ? ctx.state->travelled : 0.0;
+  const bool moved = travelled > m.asked_at + 1e-6;
+  m.asked_at = travelled;
+  if (m.interval > 0.0 && ctx.state && m.target != no_vertex && moved &&
       ctx.state->travelled - m.chosen_at < m.interval)
     for (std::size_t a = 0; a < input.action_indices.size(); ++a) {
       const auto node = static_cast<std::size_t>(input.action_indices[a]);
@@ -116,6 +123,7 @@ void LearnedPolicy::reset(std::uint64_t seed) {
   impl_->rng.seed(seed);
   impl_->target = no_vertex;
   impl_->chosen_at = 0.0;
+  impl_->asked_at = -1.0;
   if (impl_->planner) impl_->planner->reset();
 }
 

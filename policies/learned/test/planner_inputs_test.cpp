@@ -206,7 +206,17 @@ TEST_CASE("decision_interval keeps the previous waypoint until that many metres 
   auto kept = policy.select(w.in, ctx);
   REQUIRE(kept.ok());
   CHECK(*kept == other);
-  w.state.travelled = 5.5;  // past it: the free choice again
+  // A robot that has not moved since (it stopped at the waypoint, within the controller's
+  // tolerance): the free choice, not the waypoint again at every step.
+  auto standing = policy.select(w.in, ctx);
+  REQUIRE(standing.ok());
+  CHECK(*standing == *free);
+  REQUIRE(policy.select(only, ctx).ok());  // the other one once more, at 4 m
+  w.state.travelled = 4.5;
+  auto moving = policy.select(w.in, ctx);
+  REQUIRE(moving.ok());
+  CHECK(*moving == other);
+  w.state.travelled = 9.5;  // past the interval: the free choice again
   auto again = policy.select(w.in, ctx);
   REQUIRE(again.ok());
   CHECK(*again == *free);
