@@ -3,10 +3,10 @@
 # the path-extended graph, trained by scripts/train-paper (row adj: train.yaml with
 # graph_extractor.plugin=adjacent, the shipped model's budget) — the shipped model
 # lib/pegnav/models/learned_adj.pt (96 KB, results/training/paper/adj/).
-# Known defect: in kinematic fidelity (base.yaml's, so this file's) the model stalls (SR 0 on 4
-# generated easy maps, a decision nearly every step, `graph_extractor.range=5` no better); it
-# was trained and works in waypoint fidelity (`--set fidelity=waypoint`: generated medium
-# map 3 reached, SPL 0.89). results/README.md, "The paper's rows: trained models".
+# In kinematic fidelity (base.yaml's, so this file's) the model used to stall: the learned
+# policy kept a waypoint the robot had stopped at (decision_interval), deciding every step
+# without moving. It now re-decides when the robot has not moved since its last call: 3 of 4
+# generated easy maps reached. results/README.md, "The paper's rows: trained models".
 extends: learned.yaml
 navigator:
   graph_extractor: {plugin: adjacent}
