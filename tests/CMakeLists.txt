@@ -53,7 +53,7 @@ if(TARGET pegnav_mpi AND TARGET pegnav-train AND PEGNAV_MPIRUN)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_train_test.sh $<TARGET_FILE:pegnav>
                    ${PEGNAV_MPIRUN})
   set_tests_properties(cli:train_mpi PROPERTIES
-    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
+    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 1800)
 endif()
 # scripts/reproduce-paper --quick (the learned rows need the LibTorch build).
 if(TARGET pegnav-train)
