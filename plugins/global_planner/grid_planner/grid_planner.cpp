@@ -70,6 +70,10 @@ std::optional<GlobalPlan> GridPlanner::path_to(const PlanningContext& ctx,
     auto points = shortest_path(belief, *start, *goal, r);
     if (points.empty()) return std::nullopt;  // the disc fits there but the robot cannot reach
     if (!(points.front() == robot)) points.insert(points.begin(), robot);
+    // On to the point itself from its cell's centre, where the disc fits there too.
+    if (!(q == *goal) && !disc_collides(belief, q, r, true) &&
+        !sweep_collides(belief, *goal, q, r, true))
+      points.push_back(q);
     return GlobalPlan{std::move(points)};
   }
   return std::nullopt;

@@ -5,7 +5,7 @@
 ///    clearance (16-connected Dijkstra stopped at the target, then line-of-sight string
 ///    pulling: pegnav/world/geodesic.hpp `shortest_path`) from the robot (or, when it drove
 ///    closer to a wall than its radius, from the nearest point where its disc fits) to the
-///    chosen node or, when the node
+///    chosen node (its cell's centre, then the node itself) or, when the node
 ///    itself is too close to a wall or to the unknown for the robot's disc, to the nearest
 ///    point around it where the disc fits; the roadmap is not used for the path;
 ///  - plan_to_goal: once the goal (or a point around it within the goal tolerance where the

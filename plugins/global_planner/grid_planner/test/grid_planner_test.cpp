@@ -68,7 +68,7 @@ TEST_CASE("grid_planner plans around walls through known free cells only", "[glo
   REQUIRE(*plan);
   const auto& pts = (*plan)->points;
   CHECK(distance(pts.front(), Point2{2, 2}) < 1e-9);
-  CHECK(distance(pts.back(), Point2{14, 2}) < 0.15);  // its cell's centre
+  CHECK(distance(pts.back(), Point2{14, 2}) < 1e-9);
   CHECK(length(pts) > 2 * 6.0);  // over the wall's end at y = 8 m, not straight through
   for (std::size_t i = 1; i < pts.size(); ++i)
     CHECK_FALSE(sweep_collides(w.belief, pts[i - 1], pts[i], 0.25, true));
@@ -116,7 +116,7 @@ TEST_CASE("grid_planner takes the goal once it is known and reachable", "[global
   auto known = planner.plan_to_goal(w.ctx({18, 7}));
   REQUIRE(known.ok());
   REQUIRE(*known);
-  CHECK(distance((*known)->points.back(), Point2{18, 7}) < 0.15);
+  CHECK(distance((*known)->points.back(), Point2{18, 7}) < 1e-9);
   // Walled in: the goal is known free but cannot be reached.
   for (int y = 0; y < 50; ++y) w.belief.set({50, y}, Cell::occupied);
   auto walled = planner.plan_to_goal(w.ctx({18, 7}));
