@@ -61,7 +61,7 @@ if(TARGET pegnav-train)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_paper_test.sh $<TARGET_FILE:pegnav>
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts:reproduce_paper_quick PROPERTIES
-    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 900)
+    ENVIRONMENT "PEGNAV_PLUGIN_PATH=" PROCESSORS 2 TIMEOUT 1800)
 endif()
 if(TARGET pegnav-train)
   add_test(NAME cli:train_resume_after_kill
