@@ -1,7 +1,11 @@
 #include "pegnav/roadmap/planning.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "astar_visitor.hpp"
 #include "pegnav/roadmap/geometry.hpp"
@@ -145,6 +149,34 @@ std::vector<Point2> subgoals(const Roadmap& g, std::span<const RoadmapVertex> pa
     break;
   }
   return out;
+}
+
+std::vector<std::pair<RoadmapVertex, double>> within_distance(const Roadmap& g,
+                                                              RoadmapVertex from, double range) {
+  std::vector<std::pair<RoadmapVertex, double>> order;
+  if (from >= boost::num_vertices(g)) return order;
+  std::unordered_map<RoadmapVertex, double> dist{{from, 0.0}};
+  std::unordered_set<RoadmapVertex> done;
+  using Item = std::pair<double, RoadmapVertex>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  open.push({0.0, from});
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (!done.insert(v).second) continue;
+    order.emplace_back(v, d);
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
+      const auto u = boost::target(*e, g);
+      const double du = d + g[*e].length;
+      if (du > range) continue;
+      auto it = dist.find(u);
+      if (it == dist.end() || du < it->second) {
+        dist[u] = du;
+        open.push({du, u});
+      }
+    }
+  }
+  return order;
 }
 
 void mark_connected(const Roadmap& g, RoadmapVertex from, std::vector<char>& out) {

@@ -59,6 +59,18 @@ PolicyInput PolicyInputBuilder::finish() {
   return std::move(in_);
 }
 
+void add_roadmap_nodes(PolicyInputBuilder& b, const NavState& s,
+                       std::vector<NodeCategory>& category) {
+  const Roadmap& g = *s.roadmap;
+  const auto n = boost::num_vertices(g);
+  category.assign(n, NodeCategory::known);
+  for (auto v : s.frontier_nodes) category[v] = NodeCategory::frontier;
+  for (auto v : s.path_nodes) category[v] = NodeCategory::path;
+  category[s.robot_vertex] = NodeCategory::robot;
+  for (RoadmapVertex v = 0; v < n; ++v) b.add_node(g[v].position, v, category[v]);
+  b.set_robot(static_cast<std::int32_t>(s.robot_vertex));
+}
+
 Result<void> check_nav_state(const NavState& s, std::string_view who) {
   const std::string w(who);
   if (!s.roadmap) return make_error(Errc::invalid_input, w + ": navigation state has no roadmap");

@@ -1,11 +1,15 @@
 // The six graph extractors, on hand-built states and on states of a real exploration.
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "adjacent/adjacent.hpp"
 #include "clustered_frontiers/clustered_frontiers.hpp"
+#include "direction_actions/direction_actions.hpp"
 #include "full_roadmap/full_roadmap.hpp"
 #include "isolated_frontiers/isolated_frontiers.hpp"
 #include "path_extended/path_extended.hpp"
@@ -247,6 +251,82 @@ TEST_CASE("the baseline extractors follow their definitions", "[roadmap][extract
   }
 }
 
+TEST_CASE("direction_actions: the roadmap, then eight slots by sector", "[roadmap][extractors]") {
+  HandWorld w;
+  const auto n = boost::num_vertices(w.g);
+  // Brute force: slot k takes the vertex within `range` (graph distance) whose offset from
+  // the robot is within 22.5 degrees of the goal's direction + k * 45 degrees, reaching
+  // furthest along that direction.
+  auto expected = [&](double range) {
+    const auto d = dijkstra_all(w.g, w.s.robot_vertex);
+    const Point2 r = w.s.robot.position();
+    const double heading = std::atan2(w.s.goal.y - r.y, w.s.goal.x - r.x);
+    std::array<RoadmapVertex, 8> best;
+    best.fill(no_vertex);
+    std::array<double, 8> reach{};
+    for (RoadmapVertex v = 0; v < n; ++v) {
+      const Point2 o = w.g[v].position - r;
+      if (v == w.s.robot_vertex || d[v] > range || norm(o) < 1.0) continue;
+      for (int k = 0; k < 8; ++k) {
+        const double a = heading + k * std::numbers::pi / 4;
+        const double along = o.x * std::cos(a) + o.y * std::sin(a);
+        const double across = -o.x * std::sin(a) + o.y * std::cos(a);
+        if (std::abs(std::atan2(across, along)) > std::numbers::pi / 8 + 1e-9) continue;
+        if (best[k] == no_vertex || along > reach[k]) best[k] = v, reach[k] = along;
+      }
+    }
+    return best;
+  };
+  for (const double range : {4.5, 6.0, 100.0}) {
+    DirectionActions::Params p;
+    p.range = range;
+    DirectionActions x(p);
+    auto in = x.extract(w.s);
+    REQUIRE(in);
+    REQUIRE(validate(*in));
+    REQUIRE(in->node_count() == n + 8);
+    CHECK(in->edges.empty());
+    CHECK(in->robot_index == static_cast<std::int32_t>(w.s.robot_vertex));
+    const auto want = expected(range);
+    std::set<std::int32_t> actions(in->action_indices.begin(), in->action_indices.end());
+    for (std::size_t k = 0; k < 8; ++k) {
+      const auto i = static_cast<std::int32_t>(n + k);
+      const RoadmapVertex v = in->vertices[static_cast<std::size_t>(i)];
+      CAPTURE(range, k);
+      CHECK(actions.count(i) == (want[k] != no_vertex ? 1u : 0u));
+      CHECK(v == (want[k] != no_vertex ? want[k] : w.s.robot_vertex));
+      CHECK(in->positions[static_cast<std::size_t>(i)] == w.g[v].position);
+    }
+    for (const auto a : in->action_indices) CHECK(a >= static_cast<std::int32_t>(n));
+  }
+  // Range 4.5: path nodes 3 and 2, both behind the robot (slot 3, 157 degrees off the goal's
+  // direction): one action, the further of the two.
+  auto in = DirectionActions({}).extract(w.s);
+  REQUIRE(in);
+  REQUIRE(in->action_count() == 1);
+  CHECK(in->action_indices[0] == static_cast<std::int32_t>(n + 3));
+  CHECK(in->vertices[n + 3] == w.path[2]);
+  // Nothing within the range: the direct neighbours are the candidates.
+  DirectionActions::Params tiny;
+  tiny.range = 0.5;
+  auto in2 = DirectionActions(tiny).extract(w.s);
+  REQUIRE(in2);
+  REQUIRE(in2->action_count() == 1);
+  CHECK(in2->vertices[static_cast<std::size_t>(in2->action_indices[0])] == w.path[3]);
+  // Vertices nearer than min_distance are no target; when that leaves none, a neighbour is.
+  DirectionActions::Params near;
+  near.min_distance = 3.0;  // path node 3 (2 m) goes, path node 2 (4 m) stays
+  auto in3 = DirectionActions(near).extract(w.s);
+  REQUIRE(in3);
+  REQUIRE(in3->action_count() == 1);
+  CHECK(in3->vertices[static_cast<std::size_t>(in3->action_indices[0])] == w.path[2]);
+  near.min_distance = 5.0;  // both go: the neighbour path node 3 after all
+  auto in4 = DirectionActions(near).extract(w.s);
+  REQUIRE(in4);
+  REQUIRE(in4->action_count() == 1);
+  CHECK(in4->vertices[static_cast<std::size_t>(in4->action_indices[0])] == w.path[3]);
+}
+
 TEST_CASE("extractors refuse broken states with a message", "[roadmap][extractors]") {
   HandWorld w;
   NavState s = w.s;
@@ -291,6 +371,7 @@ TEST_CASE("extractors on a real exploration: valid, and G_p incremental equals f
   ClusteredFrontiers clustered({});
   IsolatedFrontiers isolated({});
   Adjacent adjacent({});
+  DirectionActions directions({});
   const Point2 goal{28.0, 18.0};
   int checked = 0;
   explore(b, truth, belief, start, 50, 8.0, 0.4, [&](int i) {
@@ -304,7 +385,7 @@ TEST_CASE("extractors on a real exploration: valid, and G_p incremental equals f
     if (i % 5 != 0) return;
     ++checked;
     for (auto r : {full.extract(s), traj.extract(s), clustered.extract(s), isolated.extract(s),
-                   adjacent.extract(s)}) {
+                   adjacent.extract(s), directions.extract(s)}) {
       REQUIRE(r);
       auto v = validate(*r);
       INFO((v ? std::string() : v.error().message));

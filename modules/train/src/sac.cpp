@@ -48,7 +48,7 @@ struct SacAgent::Impl {
   }
 
   GraphBatch batch_of(std::span<const PolicyInput* const> graphs) const {
-    return learned::make_batch(graphs, config.hops, config.features);
+    return learned::make_batch(graphs, config);
   }
 };
 

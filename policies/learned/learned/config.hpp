@@ -21,6 +21,10 @@ constexpr std::int64_t planner_columns(std::int64_t level) {
   return (level >= 1 ? planner_feature_count : 0) + (level >= 2 ? layout_feature_count : 0);
 }
 
+/// Direction slots of the `graph_pooling` head: the paper's eight, as many as the
+/// `direction_actions` extractor appends.
+inline constexpr std::int64_t direction_count = 8;
+
 /// Network sizes. Stored in every weights file, so a file rebuilds the network it was made by.
 struct NetworkConfig {
   std::int64_t embedding = 64;       ///< node embedding width
@@ -38,6 +42,11 @@ struct NetworkConfig {
   /// each node's own embedding, in place of the GAT layers and the node encoder (the paper's
   /// Ours-PointNet, Table III; gat_layers and encoder_layers must be 0); 0: graph attention.
   std::int64_t pointnet = 0;
+  /// 1: the Graph Pooling baseline (paper, Table IV): a per-node MLP pooled (mean and max)
+  /// over the whole graph, then an MLP to one output per direction slot, the graph's last
+  /// `direction_count` nodes (graph extractor `direction_actions`); no attention, no edges
+  /// (gat_layers, encoder_layers and frontier_layers must be 0, pointnet 0).
+  std::int64_t graph_pooling = 0;
 
   static auto fields() {
     using C = NetworkConfig;
@@ -61,6 +70,11 @@ struct NetworkConfig {
         param("pointnet", &C::pointnet,
               "1: a PointNet graph-level feature joined to the node embeddings in place of "
               "graph attention (gat_layers and encoder_layers 0)")
+            .in(0, 1),
+        param("graph_pooling", &C::graph_pooling,
+              "1: the Graph Pooling baseline: the graph pooled into one vector, mapped to "
+              "the eight direction slots of the direction_actions extractor (gat_layers, "
+              "encoder_layers, frontier_layers and pointnet 0)")
             .in(0, 1)};
   }
   Result<void> validate() const {
@@ -76,6 +90,14 @@ struct NetworkConfig {
                         "must be 0 (they are " +
                             std::to_string(gat_layers) + " and " + std::to_string(encoder_layers) +
                             ")");
+    if (graph_pooling == 1 &&
+        (gat_layers != 0 || encoder_layers != 0 || frontier_layers != 0 || pointnet != 0))
+      return make_error(Errc::invalid_input,
+                        "graph_pooling 1 replaces the graph attention: gat_layers, "
+                        "encoder_layers, frontier_layers and pointnet must be 0 (they are " +
+                            std::to_string(gat_layers) + ", " + std::to_string(encoder_layers) +
+                            ", " + std::to_string(frontier_layers) + " and " +
+                            std::to_string(pointnet) + ")");
     if (embedding % heads != 0)
       return make_error(Errc::invalid_input,
                         "embedding (" + std::to_string(embedding) +

@@ -35,9 +35,13 @@ struct GraphBatch {
 
 /// Pads `graphs` into one batch; `hops` is the node encoder's receptive field.
 /// Throws std::invalid_argument naming the graph when one has fewer than `features` columns,
-/// no robot node or no action.
+/// no robot node or no action. With `slots` > 0 (the `graph_pooling` head) the actions must be
+/// among each graph's last `slots` nodes, and the edge masks are not built (`adjacency` and
+/// `reach` stay undefined: nothing reads them).
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
-                      std::int64_t features);
+                      std::int64_t features, std::int64_t slots = 0);
+/// The batch `config`'s network reads.
+GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& config);
 
 /// Multi-head attention with a per-graph boolean mask [B, N, N] (true = may attend), written
 /// here because torch::nn::MultiheadAttention (1.13) has no per-batch 3-D masks.
@@ -74,23 +78,29 @@ TORCH_MODULE(GatLayer);
 /// Neighbouring + frontier aggregation: node embeddings [B, N, E]. With `pointnet` the
 /// neighbouring aggregation is h + relu(mix([p, max_nodes p])), p = point2(relu(point1(relu h)))
 /// a shared per-node MLP, then layer norm (no graph edges are read).
+/// With `graph_pooling`, `pooled` is the trunk: [B, 2E], the mean and the max over each
+/// graph's nodes of q = W₂ ReLU(W₁ ReLU(h)).
 struct GraphTrunkImpl : torch::nn::Module {
   explicit GraphTrunkImpl(const NetworkConfig& config);
   torch::Tensor forward(const GraphBatch& batch);
+  torch::Tensor pooled(const GraphBatch& batch);
   torch::nn::Linear embed{nullptr};
   torch::nn::ModuleList gat, encoder, frontier;
   torch::nn::Linear point1{nullptr}, point2{nullptr}, mix{nullptr};  ///< pointnet only
   torch::nn::LayerNorm point_norm{nullptr};                          ///< pointnet only
+  torch::nn::Linear pool1{nullptr}, pool2{nullptr};                  ///< graph_pooling only
 };
 TORCH_MODULE(GraphTrunk);
 
-/// Actor: logits [B, N] over the nodes, -inf off the action nodes.
+/// Actor: logits [B, N] over the nodes, -inf off the action nodes. With `graph_pooling` an
+/// MLP of the pooled vector gives the `direction_count` slots' logits.
 struct ActorImpl : torch::nn::Module {
   explicit ActorImpl(const NetworkConfig& config);
   torch::Tensor forward(const GraphBatch& batch);
   NetworkConfig config;
   GraphTrunk trunk{nullptr};
-  torch::nn::Linear query{nullptr}, key{nullptr};
+  torch::nn::Linear query{nullptr}, key{nullptr};  ///< attention trunks
+  torch::nn::Linear head1{nullptr}, head2{nullptr};  ///< graph_pooling
 };
 TORCH_MODULE(Actor);
 
@@ -100,7 +110,8 @@ struct CriticImpl : torch::nn::Module {
   torch::Tensor forward(const GraphBatch& batch);
   NetworkConfig config;
   GraphTrunk trunk{nullptr};
-  torch::nn::Linear hidden{nullptr}, value{nullptr};
+  torch::nn::Linear hidden{nullptr}, value{nullptr};  ///< attention trunks
+  torch::nn::Linear head1{nullptr}, head2{nullptr};   ///< graph_pooling: per slot
 };
 TORCH_MODULE(Critic);
 

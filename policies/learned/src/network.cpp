@@ -15,8 +15,12 @@ torch::Tensor bool_tensor(std::vector<std::uint8_t>& data, torch::IntArrayRef si
 
 }  // namespace
 
+GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& c) {
+  return make_batch(graphs, c.hops, c.features, c.graph_pooling ? direction_count : 0);
+}
+
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
-                      std::int64_t features) {
+                      std::int64_t features, std::int64_t slots) {
   const auto B = static_cast<std::int64_t>(graphs.size());
   std::int64_t N = 1;
   for (std::size_t b = 0; b < graphs.size(); ++b) {
@@ -29,12 +33,23 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
     if (g.robot_index < 0 || static_cast<std::size_t>(g.robot_index) >= g.node_count())
       throw std::invalid_argument(which + " has no robot node");
     if (g.action_indices.empty()) throw std::invalid_argument(which + " has no action node");
+    if (slots > 0) {
+      const auto n = static_cast<std::int64_t>(g.node_count());
+      for (const std::int32_t a : g.action_indices)
+        if (a < n - slots || n <= slots)
+          throw std::invalid_argument(
+              which + ": action node " + std::to_string(a) + " of " + std::to_string(n) +
+              " is not one of its last " + std::to_string(slots) +
+              " nodes, the direction slots the graph_pooling network reads: set "
+              "navigator.graph_extractor.plugin to direction_actions");
+    }
     N = std::max<std::int64_t>(N, static_cast<std::int64_t>(g.node_count()));
   }
   std::vector<float> x(static_cast<std::size_t>(B * N * features), 0.0f);
   std::vector<std::uint8_t> node(static_cast<std::size_t>(B * N), 0);
-  std::vector<std::uint8_t> adj(static_cast<std::size_t>(B * N * N), 0);
-  std::vector<std::uint8_t> reach(static_cast<std::size_t>(B * N * N), 0);
+  const bool edges = slots == 0;
+  std::vector<std::uint8_t> adj(edges ? static_cast<std::size_t>(B * N * N) : 0, 0);
+  std::vector<std::uint8_t> reach(edges ? static_cast<std::size_t>(B * N * N) : 0, 0);
   std::vector<std::uint8_t> act(static_cast<std::size_t>(B * N), 0);
   std::vector<std::int64_t> robot(static_cast<std::size_t>(B), 0);
   GraphBatch out;
@@ -55,6 +70,12 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
         x[static_cast<std::size_t>((b * N + i) * features + f)] =
             g.features(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(f));
     }
+    for (const std::int32_t a : g.action_indices) {
+      act[static_cast<std::size_t>(b * N + a)] = 1;
+      out.action_nodes[static_cast<std::size_t>(b)].push_back(a);
+    }
+    robot[static_cast<std::size_t>(b)] = g.robot_index;
+    if (!edges) continue;
     for (std::int64_t i = 0; i < N; ++i) adj[at(i, i)] = reach[at(i, i)] = 1;
     nbrs.assign(static_cast<std::size_t>(n), {});
     for (const auto& e : g.edges) {
@@ -79,16 +100,13 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
           }
       }
     }
-    for (const std::int32_t a : g.action_indices) {
-      act[static_cast<std::size_t>(b * N + a)] = 1;
-      out.action_nodes[static_cast<std::size_t>(b)].push_back(a);
-    }
-    robot[static_cast<std::size_t>(b)] = g.robot_index;
   }
   out.x = torch::from_blob(x.data(), {B, N, features}, torch::kFloat32).clone();
   out.node_mask = bool_tensor(node, {B, N});
-  out.adjacency = bool_tensor(adj, {B, N, N});
-  out.reach = bool_tensor(reach, {B, N, N});
+  if (edges) {
+    out.adjacency = bool_tensor(adj, {B, N, N});
+    out.reach = bool_tensor(reach, {B, N, N});
+  }
   out.action_mask = bool_tensor(act, {B, N});
   out.robot = torch::from_blob(robot.data(), {B}, torch::kInt64).clone();
   return out;
@@ -167,6 +185,19 @@ GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c)
     point_norm = register_module(
         "point_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({c.embedding})));
   }
+  if (c.graph_pooling == 1) {
+    pool1 = register_module("pool1", torch::nn::Linear(c.embedding, c.embedding));
+    pool2 = register_module("pool2", torch::nn::Linear(c.embedding, c.embedding));
+  }
+}
+
+torch::Tensor GraphTrunkImpl::pooled(const GraphBatch& batch) {
+  const auto q = pool2(torch::relu(pool1(torch::relu(embed(batch.x)))));  // [B, N, E]
+  const auto real = batch.node_mask.unsqueeze(-1);                        // [B, N, 1]
+  const auto count = real.sum(1).clamp_min(1).to(q.scalar_type());       // [B, 1]
+  const auto mean = q.masked_fill(real.logical_not(), 0.0).sum(1) / count;
+  const auto max = std::get<0>(q.masked_fill(real.logical_not(), -1e9).max(1));
+  return torch::cat({mean, max}, -1);  // [B, 2E]
 }
 
 torch::Tensor GraphTrunkImpl::forward(const GraphBatch& batch) {
@@ -193,31 +224,59 @@ namespace {
 torch::Tensor robot_rows(const torch::Tensor& h, const torch::Tensor& robot) {
   return h.index({torch::arange(h.size(0)), robot});  // [B, E]
 }
+
+/// Per-slot values [B, S] placed on each graph's last S nodes of a [B, N] row filled with
+/// `fill` elsewhere.
+torch::Tensor on_slots(const torch::Tensor& values, const GraphBatch& batch, double fill) {
+  const auto S = values.size(1);
+  const auto n = batch.node_mask.sum(1, /*keepdim=*/true);                 // [B, 1]
+  const auto index = n - S + torch::arange(S, torch::kInt64).unsqueeze(0);  // [B, S]
+  return torch::full({values.size(0), batch.x.size(1)}, fill, values.options())
+      .scatter(1, index, values);
+}
 }  // namespace
 
 ActorImpl::ActorImpl(const NetworkConfig& c)
-    : config(c),
-      trunk(register_module("trunk", GraphTrunk(c))),
-      query(register_module("query", torch::nn::Linear(c.embedding, c.embedding))),
-      key(register_module("key", torch::nn::Linear(c.embedding, c.embedding))) {}
+    : config(c), trunk(register_module("trunk", GraphTrunk(c))) {
+  if (c.graph_pooling == 1) {
+    head1 = register_module("head1", torch::nn::Linear(2 * c.embedding, c.embedding));
+    head2 = register_module("head2", torch::nn::Linear(c.embedding, direction_count));
+  } else {
+    query = register_module("query", torch::nn::Linear(c.embedding, c.embedding));
+    key = register_module("key", torch::nn::Linear(c.embedding, c.embedding));
+  }
+}
 
 torch::Tensor ActorImpl::forward(const GraphBatch& batch) {
+  const auto off = -std::numeric_limits<float>::infinity();
+  if (head1) {
+    const auto logits = 10.0 * torch::tanh(head2(torch::relu(head1(trunk->pooled(batch)))));
+    return on_slots(logits, batch, off).masked_fill(batch.action_mask.logical_not(), off);
+  }
   const auto h = trunk(batch);
   const auto q = query(robot_rows(h, batch.robot));                        // [B, E]
   const auto u = torch::bmm(key(h), q.unsqueeze(-1)).squeeze(-1) /         // [B, N]
                  std::sqrt(static_cast<double>(config.embedding));
   // Pointer layer with tanh clipping (Bello et al.), C = 10.
-  return (10.0 * torch::tanh(u))
-      .masked_fill(batch.action_mask.logical_not(), -std::numeric_limits<float>::infinity());
+  return (10.0 * torch::tanh(u)).masked_fill(batch.action_mask.logical_not(), off);
 }
 
 CriticImpl::CriticImpl(const NetworkConfig& c)
-    : config(c),
-      trunk(register_module("trunk", GraphTrunk(c))),
-      hidden(register_module("hidden", torch::nn::Linear(2 * c.embedding, c.embedding))),
-      value(register_module("value", torch::nn::Linear(c.embedding, 1))) {}
+    : config(c), trunk(register_module("trunk", GraphTrunk(c))) {
+  if (c.graph_pooling == 1) {
+    head1 = register_module("head1", torch::nn::Linear(2 * c.embedding, c.embedding));
+    head2 = register_module("head2", torch::nn::Linear(c.embedding, direction_count));
+  } else {
+    hidden = register_module("hidden", torch::nn::Linear(2 * c.embedding, c.embedding));
+    value = register_module("value", torch::nn::Linear(c.embedding, 1));
+  }
+}
 
 torch::Tensor CriticImpl::forward(const GraphBatch& batch) {
+  if (head1) {
+    const auto q = head2(torch::relu(head1(trunk->pooled(batch))));
+    return on_slots(q, batch, 0.0).masked_fill(batch.action_mask.logical_not(), 0.0);
+  }
   const auto h = trunk(batch);
   const auto r = robot_rows(h, batch.robot).unsqueeze(1).expand_as(h);
   const auto q = value(torch::relu(hidden(torch::cat({h, r}, -1)))).squeeze(-1);
@@ -236,7 +295,7 @@ std::vector<double> action_probabilities(const Actor& actor, const PolicyInput& 
   c10::InferenceMode guard;
   const PolicyInput* graphs[] = {&input};
   const auto& c = actor->config;
-  const auto batch = make_batch(graphs, c.hops, c.features);
+  const auto batch = make_batch(graphs, c);
   return action_values(torch::softmax(actor.ptr()->forward(batch), -1)[0], input);
 }
 
@@ -324,7 +383,7 @@ void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig&
   archive.write(format_key, c10::IValue(std::string(weights_format)));
   archive.write(config_key, torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
                                            c.frontier_layers, c.hops, c.features,
-                                           c.planner_inputs, c.pointnet},
+                                           c.planner_inputs, c.pointnet, c.graph_pooling},
                                           torch::kInt64));
 }
 
@@ -338,8 +397,8 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
                                                   std::string(weights_format) + "' missing)");
   torch::Tensor t;
   // 7 entries: files written before planner_inputs existed (planner_inputs 0); 8: before
-  // pointnet (0).
-  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) < 7 || t.size(0) > 9 ||
+  // pointnet (0); 9: before graph_pooling (0).
+  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) < 7 || t.size(0) > 10 ||
       t.scalar_type() != torch::kInt64)
     return make_error(Errc::invalid_input, file + ": the network config record is missing or "
                                                   "malformed");
@@ -348,7 +407,7 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
   static constexpr const char* names[] = {"embedding",       "heads", "gat_layers",
                                           "encoder_layers",  "frontier_layers", "hops",
                                           "features",        "planner_inputs",
-                                          "pointnet"};
+                                          "pointnet",        "graph_pooling"};
   const auto v = t.accessor<std::int64_t, 1>();
   ParamBlock block;
   block.path = "network_config";

@@ -1,5 +1,6 @@
 // The graph network: shapes and masks, padding invariance, gradients against finite
 // differences, and weights files (round trip and every refusal).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -130,6 +131,99 @@ TEST_CASE("the PointNet trunk (Ours-PointNet) reads the whole graph without its 
   const auto lb = (*loaded)(make_batch(alone, 7, 3))[0];
   for (const auto i : a.action_indices) CHECK(la[i].item<float>() == lb[i].item<float>());
   fs::remove_all(dir);
+}
+
+TEST_CASE("the Graph Pooling network maps the pooled graph to the eight direction slots",
+          "[learned][network]") {
+  auto c = small_config();
+  c.graph_pooling = 1;
+  REQUIRE_FALSE(c.validate().ok());  // still has attention layers
+  CHECK_THAT(c.validate().error().message, Catch::Contains("frontier_layers"));
+  c.gat_layers = c.encoder_layers = c.frontier_layers = 0;
+  REQUIRE(c.validate().ok());
+  torch::manual_seed(6);
+  Actor actor(c);
+  Critic critic(c);
+  // random_graph's actions are its last nodes: eight of them, the slots.
+  PolicyInput a = test::random_graph(7, direction_count, 3);
+  const PolicyInput big = test::random_graph(30, direction_count, 4);
+  const PolicyInput* alone[] = {&a};
+  const PolicyInput* padded[] = {&a, &big};
+  torch::NoGradGuard ng;
+  const auto la = actor(make_batch(alone, c))[0];
+  const auto lp = actor(make_batch(padded, c))[0];
+  const auto qa = critic(make_batch(alone, c))[0];
+  for (std::int64_t i = 0; i < 7; ++i) {
+    CHECK(std::isinf(la[i].item<float>()));
+    CHECK(qa[i].item<float>() == 0.0f);
+  }
+  for (const auto i : a.action_indices) {  // padding changes nothing
+    CHECK(std::isfinite(la[i].item<float>()));
+    CHECK(la[i].item<float>() == Approx(lp[i].item<float>()).margin(1e-5));
+  }
+  // A masked slot is -inf (0 in the critic); the other slots keep their values: the head's
+  // outputs depend on the pooled graph, not on the mask.
+  PolicyInput masked = a;
+  masked.action_indices.erase(masked.action_indices.begin() + 2);
+  const PolicyInput* m[] = {&masked};
+  const auto lm = actor(make_batch(m, c))[0];
+  const auto qm = critic(make_batch(m, c))[0];
+  CHECK(std::isinf(lm[a.action_indices[2]].item<float>()));
+  CHECK(qm[a.action_indices[2]].item<float>() == 0.0f);
+  for (const auto i : masked.action_indices) {
+    CHECK(lm[i].item<float>() == la[i].item<float>());
+    CHECK(qm[i].item<float>() == qa[i].item<float>());
+  }
+  // Any node's features reach every slot (through the pooling); edges are not read.
+  PolicyInput moved = a;
+  moved.features(3, feature::goal_distance) -= 1.5f;
+  moved.edges.clear();
+  const PolicyInput* mv[] = {&moved};
+  const auto lmv = actor(make_batch(mv, c))[0];
+  int changed = 0;
+  for (const auto i : a.action_indices)
+    changed += std::abs(lmv[i].item<float>() - la[i].item<float>()) > 1e-5;
+  CHECK(changed == direction_count);
+  // An action outside the slots (another extractor's graph) is refused by name.
+  PolicyInput frontiers = test::random_graph(7, direction_count, 5);
+  frontiers.action_indices = {1, 9};
+  const PolicyInput* f[] = {&frontiers};
+  CHECK_THROWS_WITH(make_batch(f, c), Catch::Contains("policy graph 0") &&
+                                          Catch::Contains("direction_actions"));
+  // Its weights file rebuilds it.
+  const auto dir = temp_dir("pooling");
+  REQUIRE(save_actor(actor, (dir / "g.pt").string()).ok());
+  auto loaded = load_actor((dir / "g.pt").string());
+  REQUIRE(loaded.ok());
+  CHECK((*loaded)->config == c);
+  const auto lb = (*loaded)(make_batch(alone, c))[0];
+  for (const auto i : a.action_indices) CHECK(la[i].item<float>() == lb[i].item<float>());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Graph Pooling gradients reach every parameter through the slots",
+          "[learned][network][gradient]") {
+  auto c = small_config();
+  c.graph_pooling = 1;
+  c.gat_layers = c.encoder_layers = c.frontier_layers = 0;
+  torch::manual_seed(2);
+  Actor actor(c);
+  Critic critic(c);
+  PolicyInput a = test::random_graph(5, direction_count, 7);
+  a.action_indices.resize(5);
+  const PolicyInput b = test::random_graph(9, direction_count, 8);
+  const PolicyInput* graphs[] = {&a, &b};
+  const auto batch = make_batch(graphs, c);
+  const auto w = torch::randn({2, batch.x.size(1)});
+  (masked_log_softmax(actor(batch), batch.action_mask) * w).sum().backward();
+  (critic(batch) * w).sum().backward();
+  for (torch::nn::Module* m : {static_cast<torch::nn::Module*>(actor.ptr().get()),
+                               static_cast<torch::nn::Module*>(critic.ptr().get())})
+    for (const auto& p : m->named_parameters()) {
+      CAPTURE(p.key());
+      REQUIRE(p.value().grad().defined());
+      CHECK(p.value().grad().abs().sum().item<float>() > 0.0f);
+    }
 }
 
 TEST_CASE("network gradients match finite differences", "[learned][network][gradient]") {

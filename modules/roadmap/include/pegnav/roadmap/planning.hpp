@@ -41,6 +41,13 @@ double path_length(const Roadmap& graph, std::span<const RoadmapVertex> path);
 std::vector<Point2> subgoals(const Roadmap& graph, std::span<const RoadmapVertex> path,
                              double replan_distance);
 
+/// The vertices whose shortest-path distance from `from` (over the edge lengths) is at most
+/// `range`, with that distance, in the order a Dijkstra search settles them (`from` first;
+/// equal distances by vertex number). A search bounded by `range`: local, whatever the size
+/// of the graph. Empty when `from` is not in the graph.
+std::vector<std::pair<RoadmapVertex, double>> within_distance(const Roadmap& graph,
+                                                              RoadmapVertex from, double range);
+
 /// `out[v]` = 1 for every vertex connected to `from` (itself included), 0 for the others;
 /// all 0 when `from` is not in the graph. `out` is resized to the vertex count (reuse it to
 /// avoid allocations).

@@ -67,6 +67,13 @@ class PolicyInputBuilder {
 /// vertices in it. `who` prefixes the message (the plugin name). Cost O(path + frontiers).
 Result<void> check_nav_state(const NavState& s, std::string_view who);
 
+/// Adds every roadmap vertex of `s` as node i = vertex i with its category from the state
+/// (robot vertex, path nodes, frontier nodes; "known" for the rest) and sets the robot node.
+/// `category` is scratch space (kept by the caller to avoid allocations); on return it holds
+/// each vertex's category. Cost O(V).
+void add_roadmap_nodes(PolicyInputBuilder& b, const NavState& s,
+                       std::vector<NodeCategory>& category);
+
 /// The robot and path part of G_p: vertices (robot first, then the path nodes in path order,
 /// each once) and the roadmap edges among them, as vertex pairs (smaller first, each once).
 struct PathSubgraph {

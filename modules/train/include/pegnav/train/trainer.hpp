@@ -57,7 +57,8 @@ struct TrainParams {
   std::string oracle_target = "choice";
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
-               frontier_layers = 1, hops = 7, planner_inputs = 0, pointnet = 0;
+               frontier_layers = 1, hops = 7, planner_inputs = 0, pointnet = 0,
+               graph_pooling = 0;
 
   static auto fields() {
     using P = TrainParams;
@@ -126,6 +127,10 @@ struct TrainParams {
         param("pointnet", &P::pointnet,
               "1: PointNet graph-level features in place of graph attention (Table III's "
               "Ours-PointNet; gat_layers and encoder_layers 0)")
+            .in(0, 1),
+        param("graph_pooling", &P::graph_pooling,
+              "1: the Graph Pooling baseline's network (Table IV; with the direction_actions "
+              "extractor; gat_layers, encoder_layers and frontier_layers 0)")
             .in(0, 1)};
   }
   Result<void> validate() const { return network().validate(); }
@@ -139,6 +144,7 @@ struct TrainParams {
     c.hops = hops;
     c.planner_inputs = planner_inputs;
     c.pointnet = pointnet;
+    c.graph_pooling = graph_pooling;
     c.features = feature::count + learned::planner_columns(planner_inputs);
     return c;
   }
