@@ -8,13 +8,12 @@
 /// move. Cost: a Dijkstra bounded by the range, i.e. local, whatever the size of G_r.
 
 #include <algorithm>
-#include <functional>
-#include <queue>
 #include <unordered_map>
 #include <vector>
 
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/params.hpp"
+#include "pegnav/roadmap/planning.hpp"
 #include "pegnav/roadmap/policy_graph.hpp"
 
 namespace pegnav::extractors {
@@ -43,30 +42,9 @@ class Adjacent {
     if (auto c = check_nav_state(s, "adjacent"); !c) return std::move(c).error();
     const Roadmap& g = *s.roadmap;
     const double range = p_.range > 0.0 ? p_.range : s.replan_distance;
-    // Bounded Dijkstra from the robot vertex; `order` keeps the settling order (deterministic).
-    std::unordered_map<RoadmapVertex, double> dist{{s.robot_vertex, 0.0}};
+    // Bounded Dijkstra from the robot vertex, in settling order (deterministic).
     std::vector<RoadmapVertex> order;
-    using Item = std::pair<double, RoadmapVertex>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    open.push({0.0, s.robot_vertex});
-    std::unordered_map<RoadmapVertex, bool> done;
-    while (!open.empty()) {
-      const auto [d, v] = open.top();
-      open.pop();
-      if (done[v]) continue;
-      done[v] = true;
-      order.push_back(v);
-      for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
-        const auto u = boost::target(*e, g);
-        const double du = d + g[*e].length;
-        if (du > range) continue;
-        auto it = dist.find(u);
-        if (it == dist.end() || du < it->second) {
-          dist[u] = du;
-          open.push({du, u});
-        }
-      }
-    }
+    for (const auto& [v, d] : within_distance(g, s.robot_vertex, range)) order.push_back(v);
     if (order.size() == 1)  // nothing within the range: the direct neighbours
       for (auto [a, end] = boost::adjacent_vertices(s.robot_vertex, g); a != end; ++a)
         if (std::find(order.begin(), order.end(), *a) == order.end()) order.push_back(*a);

@@ -30,15 +30,9 @@ class FullRoadmap {
   Result<PolicyInput> extract(const NavState& s) {
     if (auto c = check_nav_state(s, "full_roadmap"); !c) return std::move(c).error();
     const Roadmap& g = *s.roadmap;
-    const auto n = boost::num_vertices(g);
-    category_.assign(n, NodeCategory::known);
-    for (auto v : s.frontier_nodes) category_[v] = NodeCategory::frontier;
-    for (auto v : s.path_nodes) category_[v] = NodeCategory::path;
-    category_[s.robot_vertex] = NodeCategory::robot;
     PolicyInputBuilder b(s.goal, p_.goal_distance_scale);
-    b.reserve(n, boost::num_edges(g));
-    for (RoadmapVertex v = 0; v < n; ++v) b.add_node(g[v].position, v, category_[v]);
-    b.set_robot(static_cast<std::int32_t>(s.robot_vertex));
+    b.reserve(boost::num_vertices(g), boost::num_edges(g));
+    add_roadmap_nodes(b, s, category_);
     for (auto [e, end] = boost::edges(g); e != end; ++e)
       b.add_edge(static_cast<std::int32_t>(boost::source(*e, g)),
                  static_cast<std::int32_t>(boost::target(*e, g)));
