@@ -313,6 +313,7 @@ bool Navigator::Impl::decide() {
   } else {
     NavState full = builder.nav_state(belief, pose, goals[leg]);
     full.travelled = stats.travelled;
+    full.decision = stats.decisions;
     full.robot_radius = params.robot_radius;
     // A plugin sees what its capabilities grant: extractors read the roadmap (their input),
     // the belief only when they declare it; policies neither unless they declare it.

@@ -11,6 +11,7 @@
 #include "clustered_frontiers/clustered_frontiers.hpp"
 #include "direction_actions/direction_actions.hpp"
 #include "full_roadmap/full_roadmap.hpp"
+#include "local_maps/local_maps.hpp"
 #include "isolated_frontiers/isolated_frontiers.hpp"
 #include "path_extended/path_extended.hpp"
 #include "pegnav/core/runtime.hpp"
@@ -327,6 +328,104 @@ TEST_CASE("direction_actions: the roadmap, then eight slots by sector", "[roadma
   CHECK(in4->vertices[static_cast<std::size_t>(in4->action_indices[0])] == w.path[3]);
 }
 
+TEST_CASE("local_maps: a sequence of goal-aligned local maps, then eight weight slots",
+          "[roadmap][extractors]") {
+  HandWorld w;
+  w.s.goal = {30.0, 0.0};  // straight ahead: the local maps are axis-aligned
+  // Belief: free over x in [-10, 30], y in [-10, 10]; one occupied and one unknown 2 m square.
+  OccupancyGrid belief(200, 100, 0.2, {-10.0, -10.0}, Cell::free);
+  for (int y = 50; y < 60; ++y)
+    for (int x = 100; x < 110; ++x) belief.set({x, y}, Cell::occupied);  // x 10..12, y 0..2
+  for (int y = 50; y < 60; ++y)
+    for (int x = 110; x < 120; ++x) belief.set({x, y}, Cell::unknown);  // x 12..14, y 0..2
+  w.s.belief = &belief;
+  const auto n = boost::num_vertices(w.g);
+  LocalMaps x({});  // 32 m window, 16 x 16 nodes of 2 m, 4 frames, spacing = replan 4.5 m
+  constexpr std::size_t per = 256, total = 4 * per + 8;
+  auto in = x.extract(w.s);
+  REQUIRE(in);
+  REQUIRE(validate(*in));
+  REQUIRE(in->node_count() == total);
+  CHECK(in->edges.empty());
+  CHECK(in->robot_index == static_cast<std::int32_t>(3 * per + 8 * 16 + 8));
+  auto at = [&](const PolicyInput& p, std::size_t frame, int i, int j, int col) {
+    return p.features(static_cast<Eigen::Index>(frame * per + static_cast<std::size_t>(j * 16 + i)),
+                      col);
+  };
+  // Older frames are missing: all unknown.
+  for (std::size_t f = 0; f < 3; ++f)
+    for (int c = 0; c < 3; ++c) CHECK(at(*in, f, 5, 7, c) == -1.0f);
+  // The newest: node (i, j) covers x in 8 - 16 + 2i .. + 2, y in -16 + 2j .. + 2.
+  CHECK(in->positions[3 * per + 8 * 16 + 9] == Point2{11.0, 1.0});
+  CHECK(at(*in, 3, 0, 5, 0) == 1.0f);   // free
+  CHECK(at(*in, 3, 0, 5, 1) == -1.0f);
+  CHECK(at(*in, 3, 0, 1, 0) == -1.0f);  // beyond the belief: occupied
+  CHECK(at(*in, 3, 0, 1, 1) == 1.0f);
+  CHECK(at(*in, 3, 9, 8, 0) == -1.0f);  // the occupied square
+  CHECK(at(*in, 3, 9, 8, 1) == 1.0f);
+  CHECK(at(*in, 3, 10, 8, 0) == -1.0f);  // the unknown square
+  CHECK(at(*in, 3, 10, 8, 1) == -1.0f);
+  for (int i = 0; i < 16; ++i)  // frontiers at (1..7, 3): nodes 4..7 of row 9
+    CHECK(at(*in, 3, i, 9, 2) == (i >= 4 && i <= 7 ? 1.0f : -1.0f));
+  // Slot k: the frontier minimising w travel + (1 - w) goal, w = k / 7.
+  const auto d = dijkstra_all(w.g, w.s.robot_vertex);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const double wk = static_cast<double>(k) / 7.0;
+    RoadmapVertex best = no_vertex;
+    double score = 1e18;
+    for (const auto f : w.frontiers) {
+      const double sc = wk * d[f] + (1.0 - wk) * distance(w.g[f].position, w.s.goal);
+      if (sc < score) best = f, score = sc;
+    }
+    CAPTURE(k);
+    CHECK(in->vertices[4 * per + k] == best);
+    CHECK(in->action_indices[k] == static_cast<std::int32_t>(4 * per + k));
+  }
+  CHECK(in->vertices[4 * per] == w.frontiers[3]);      // w = 0: nearest the goal
+  CHECK(in->vertices[4 * per + 7] == w.frontiers[3]);  // w = 1: nearest by the roadmap too
+  // The same state again: the same input (the newest map is replaced, not appended).
+  auto again = x.extract(w.s);
+  REQUIRE(again);
+  CHECK(same(*in, *again));
+  // 5 m driven (over the 4.5 m spacing): a second map joins; then a change within the spacing
+  // replaces only the newest.
+  w.s.travelled = 5.0;
+  auto second = x.extract(w.s);
+  REQUIRE(second);
+  CHECK(at(*second, 1, 0, 5, 0) == -1.0f);  // still missing
+  CHECK(at(*second, 2, 0, 5, 0) == 1.0f);   // the first map
+  for (int y = 60; y < 70; ++y)  // x 2..4, y 2..4: node (5, 9)
+    for (int x = 60; x < 70; ++x) belief.set({x, y}, Cell::occupied);
+  w.s.travelled = 6.0;
+  auto third = x.extract(w.s);
+  REQUIRE(third);
+  CHECK(at(*third, 3, 5, 9, 1) > at(*second, 3, 5, 9, 1));
+  CHECK(at(*third, 2, 5, 9, 1) == at(*second, 2, 5, 9, 1));
+  CHECK(at(*third, 1, 5, 9, 1) == -1.0f);
+  // Odometry going back is a new episode: one map again.
+  w.s.travelled = 0.0;
+  auto fresh = x.extract(w.s);
+  REQUIRE(fresh);
+  CHECK(at(*fresh, 2, 0, 5, 0) == -1.0f);
+  // No frontier reachable: no action.
+  w.s.frontier_nodes = {};
+  auto none = x.extract(w.s);
+  REQUIRE(none);
+  CHECK(none->action_indices.empty());
+  // It needs the belief, and its cells a multiple of 4.
+  w.s.belief = nullptr;
+  auto r = x.extract(w.s);
+  REQUIRE_FALSE(r);
+  CHECK_THAT(r.error().message, Catch::Contains("local_maps") && Catch::Contains("belief"));
+  ParamBlock b;
+  b.path = "navigator.graph_extractor";
+  b.values["cells"] = ParamValue{"10", "c.yaml", 3};
+  auto bad = make_runtime<LocalMaps>(b);
+  REQUIRE_FALSE(bad);
+  CHECK_THAT(bad.error().message, Catch::Contains("multiple of 4"));
+  (void)n;
+}
+
 TEST_CASE("extractors refuse broken states with a message", "[roadmap][extractors]") {
   HandWorld w;
   NavState s = w.s;
@@ -372,6 +471,7 @@ TEST_CASE("extractors on a real exploration: valid, and G_p incremental equals f
   IsolatedFrontiers isolated({});
   Adjacent adjacent({});
   DirectionActions directions({});
+  LocalMaps maps({});
   const Point2 goal{28.0, 18.0};
   int checked = 0;
   explore(b, truth, belief, start, 50, 8.0, 0.4, [&](int i) {
@@ -385,12 +485,13 @@ TEST_CASE("extractors on a real exploration: valid, and G_p incremental equals f
     if (i % 5 != 0) return;
     ++checked;
     for (auto r : {full.extract(s), traj.extract(s), clustered.extract(s), isolated.extract(s),
-                   adjacent.extract(s), directions.extract(s)}) {
+                   adjacent.extract(s), directions.extract(s), maps.extract(s)}) {
       REQUIRE(r);
       auto v = validate(*r);
       INFO((v ? std::string() : v.error().message));
       CHECK(v);
       for (auto a : r->action_indices) CHECK(r->vertices[static_cast<std::size_t>(a)] != no_vertex);
+      CHECK_FALSE(r->action_indices.empty());
     }
   });
   CHECK(checked >= 5);

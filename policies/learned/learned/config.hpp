@@ -24,6 +24,8 @@ constexpr std::int64_t planner_columns(std::int64_t level) {
 /// Direction slots of the `graph_pooling` head: the paper's eight, as many as the
 /// `direction_actions` extractor appends.
 inline constexpr std::int64_t direction_count = 8;
+/// Weight slots of the `cnn_lstm` head, as many as the `local_maps` extractor appends.
+inline constexpr std::int64_t weight_count = 8;
 
 /// Network sizes. Stored in every weights file, so a file rebuilds the network it was made by.
 struct NetworkConfig {
@@ -47,6 +49,13 @@ struct NetworkConfig {
   /// `direction_count` nodes (graph extractor `direction_actions`); no attention, no edges
   /// (gat_layers, encoder_layers and frontier_layers must be 0, pointnet 0).
   std::int64_t graph_pooling = 0;
+  /// 1: the CNN+LSTM baseline (paper, Table IV): a CNN over each of `map_frames` local maps of
+  /// `map_cells`^2 grid nodes, an LSTM over the sequence, and an MLP of its last state with the
+  /// slots' features to one output per weight slot (graph extractor `local_maps`, whose
+  /// `frames` and `cells` must match); the other trunk keys as for graph_pooling.
+  std::int64_t cnn_lstm = 0;
+  std::int64_t map_frames = 4;  ///< cnn_lstm: local maps per input
+  std::int64_t map_cells = 16;  ///< cnn_lstm: grid nodes per local map side
 
   static auto fields() {
     using C = NetworkConfig;
@@ -75,7 +84,16 @@ struct NetworkConfig {
               "1: the Graph Pooling baseline: the graph pooled into one vector, mapped to "
               "the eight direction slots of the direction_actions extractor (gat_layers, "
               "encoder_layers, frontier_layers and pointnet 0)")
-            .in(0, 1)};
+            .in(0, 1),
+        param("cnn_lstm", &C::cnn_lstm,
+              "1: the CNN+LSTM baseline: a CNN per local map, an LSTM over the sequence, mapped "
+              "to the eight weight slots of the local_maps extractor (gat_layers, "
+              "encoder_layers, frontier_layers, pointnet and graph_pooling 0)")
+            .in(0, 1),
+        param("map_frames", &C::map_frames, "cnn_lstm: local maps per input").in(1, 16),
+        param("map_cells", &C::map_cells,
+              "cnn_lstm: grid nodes per local map side (a multiple of 4)")
+            .in(4, 64)};
   }
   Result<void> validate() const {
     const std::int64_t available = feature::count + planner_columns(planner_inputs);
@@ -98,11 +116,23 @@ struct NetworkConfig {
                             std::to_string(gat_layers) + ", " + std::to_string(encoder_layers) +
                             ", " + std::to_string(frontier_layers) + " and " +
                             std::to_string(pointnet) + ")");
+    if (cnn_lstm == 1 && (gat_layers != 0 || encoder_layers != 0 || frontier_layers != 0 ||
+                          pointnet != 0 || graph_pooling != 0))
+      return make_error(Errc::invalid_input,
+                        "cnn_lstm 1 replaces the graph network: gat_layers, encoder_layers, "
+                        "frontier_layers, pointnet and graph_pooling must be 0");
+    if (map_cells % 4 != 0)
+      return make_error(Errc::invalid_input,
+                        "map_cells (" + std::to_string(map_cells) + ") must be a multiple of 4");
     if (embedding % heads != 0)
       return make_error(Errc::invalid_input,
                         "embedding (" + std::to_string(embedding) +
                             ") must be a multiple of heads (" + std::to_string(heads) + ")");
     return ok();
+  }
+  /// Output slots of a fixed-head network (graph_pooling, cnn_lstm); 0 for the others.
+  std::int64_t slots() const {
+    return graph_pooling ? direction_count : cnn_lstm ? weight_count : 0;
   }
   bool operator==(const NetworkConfig&) const = default;
 };

@@ -35,11 +35,14 @@ struct GraphBatch {
 
 /// Pads `graphs` into one batch; `hops` is the node encoder's receptive field.
 /// Throws std::invalid_argument naming the graph when one has fewer than `features` columns,
-/// no robot node or no action. With `slots` > 0 (the `graph_pooling` head) the actions must be
-/// among each graph's last `slots` nodes, and the edge masks are not built (`adjacency` and
-/// `reach` stay undefined: nothing reads them).
+/// no robot node or no action. With `slots` > 0 (the fixed heads of `graph_pooling` and
+/// `cnn_lstm`) the actions must be among each graph's last `slots` nodes, and the edge masks
+/// are not built (`adjacency` and `reach` stay undefined: nothing reads them); with `nodes` > 0
+/// every graph must have exactly that many nodes. `extractor` names the graph extractor that
+/// makes such graphs, for the messages.
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
-                      std::int64_t features, std::int64_t slots = 0);
+                      std::int64_t features, std::int64_t slots = 0, std::int64_t nodes = 0,
+                      const std::string& extractor = {});
 /// The batch `config`'s network reads.
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& config);
 
@@ -78,29 +81,35 @@ TORCH_MODULE(GatLayer);
 /// Neighbouring + frontier aggregation: node embeddings [B, N, E]. With `pointnet` the
 /// neighbouring aggregation is h + relu(mix([p, max_nodes p])), p = point2(relu(point1(relu h)))
 /// a shared per-node MLP, then layer norm (no graph edges are read).
-/// With `graph_pooling`, `pooled` is the trunk: [B, 2E], the mean and the max over each
-/// graph's nodes of q = W₂ ReLU(W₁ ReLU(h)).
+/// The fixed-head networks read `summary` [B, summary_width()] instead: with `graph_pooling`
+/// the mean and the max over each graph's nodes of q = W₂ ReLU(W₁ ReLU(h)); with `cnn_lstm`
+/// the LSTM's last output over the CNN codes of the local maps, joined to the slots' features.
 struct GraphTrunkImpl : torch::nn::Module {
   explicit GraphTrunkImpl(const NetworkConfig& config);
   torch::Tensor forward(const GraphBatch& batch);
-  torch::Tensor pooled(const GraphBatch& batch);
+  torch::Tensor summary(const GraphBatch& batch);
+  std::int64_t summary_width() const;
+  NetworkConfig config;
   torch::nn::Linear embed{nullptr};
   torch::nn::ModuleList gat, encoder, frontier;
   torch::nn::Linear point1{nullptr}, point2{nullptr}, mix{nullptr};  ///< pointnet only
   torch::nn::LayerNorm point_norm{nullptr};                          ///< pointnet only
   torch::nn::Linear pool1{nullptr}, pool2{nullptr};                  ///< graph_pooling only
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};                  ///< cnn_lstm only
+  torch::nn::Linear code{nullptr};                                   ///< cnn_lstm only
+  torch::nn::LSTM lstm{nullptr};                                     ///< cnn_lstm only
 };
 TORCH_MODULE(GraphTrunk);
 
-/// Actor: logits [B, N] over the nodes, -inf off the action nodes. With `graph_pooling` an
-/// MLP of the pooled vector gives the `direction_count` slots' logits.
+/// Actor: logits [B, N] over the nodes, -inf off the action nodes. With `graph_pooling` or
+/// `cnn_lstm` an MLP of the trunk's summary gives the slots' logits.
 struct ActorImpl : torch::nn::Module {
   explicit ActorImpl(const NetworkConfig& config);
   torch::Tensor forward(const GraphBatch& batch);
   NetworkConfig config;
   GraphTrunk trunk{nullptr};
   torch::nn::Linear query{nullptr}, key{nullptr};  ///< attention trunks
-  torch::nn::Linear head1{nullptr}, head2{nullptr};  ///< graph_pooling
+  torch::nn::Linear head1{nullptr}, head2{nullptr};  ///< fixed heads (graph_pooling, cnn_lstm)
 };
 TORCH_MODULE(Actor);
 
@@ -111,7 +120,7 @@ struct CriticImpl : torch::nn::Module {
   NetworkConfig config;
   GraphTrunk trunk{nullptr};
   torch::nn::Linear hidden{nullptr}, value{nullptr};  ///< attention trunks
-  torch::nn::Linear head1{nullptr}, head2{nullptr};   ///< graph_pooling: per slot
+  torch::nn::Linear head1{nullptr}, head2{nullptr};   ///< fixed heads: one Q per slot
 };
 TORCH_MODULE(Critic);
 

@@ -16,11 +16,17 @@ torch::Tensor bool_tensor(std::vector<std::uint8_t>& data, torch::IntArrayRef si
 }  // namespace
 
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& c) {
-  return make_batch(graphs, c.hops, c.features, c.graph_pooling ? direction_count : 0);
+  if (c.cnn_lstm)
+    return make_batch(graphs, c.hops, c.features, c.slots(),
+                      c.map_frames * c.map_cells * c.map_cells + c.slots(),
+                      "local_maps (frames " + std::to_string(c.map_frames) + ", cells " +
+                          std::to_string(c.map_cells) + ")");
+  return make_batch(graphs, c.hops, c.features, c.slots(), 0, "direction_actions");
 }
 
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
-                      std::int64_t features, std::int64_t slots) {
+                      std::int64_t features, std::int64_t slots, std::int64_t nodes,
+                      const std::string& extractor) {
   const auto B = static_cast<std::int64_t>(graphs.size());
   std::int64_t N = 1;
   for (std::size_t b = 0; b < graphs.size(); ++b) {
@@ -33,16 +39,18 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
     if (g.robot_index < 0 || static_cast<std::size_t>(g.robot_index) >= g.node_count())
       throw std::invalid_argument(which + " has no robot node");
     if (g.action_indices.empty()) throw std::invalid_argument(which + " has no action node");
-    if (slots > 0) {
-      const auto n = static_cast<std::int64_t>(g.node_count());
+    const auto n = static_cast<std::int64_t>(g.node_count());
+    const std::string hint = "; the network reads the graphs of navigator.graph_extractor " +
+                             (extractor.empty() ? std::string("-") : extractor);
+    if (nodes > 0 && n != nodes)
+      throw std::invalid_argument(which + " has " + std::to_string(n) + " nodes, not " +
+                                  std::to_string(nodes) + hint);
+    if (slots > 0)
       for (const std::int32_t a : g.action_indices)
         if (a < n - slots || n <= slots)
-          throw std::invalid_argument(
-              which + ": action node " + std::to_string(a) + " of " + std::to_string(n) +
-              " is not one of its last " + std::to_string(slots) +
-              " nodes, the direction slots the graph_pooling network reads: set "
-              "navigator.graph_extractor.plugin to direction_actions");
-    }
+          throw std::invalid_argument(which + ": action node " + std::to_string(a) + " of " +
+                                      std::to_string(n) + " is not one of its last " +
+                                      std::to_string(slots) + " nodes, the output slots" + hint);
     N = std::max<std::int64_t>(N, static_cast<std::int64_t>(g.node_count()));
   }
   std::vector<float> x(static_cast<std::size_t>(B * N * features), 0.0f);
@@ -168,11 +176,14 @@ torch::Tensor GatLayerImpl::forward(const torch::Tensor& h, const torch::Tensor&
   return norm(h + torch::elu(o.transpose(1, 2).reshape({B, N, E})));
 }
 
-GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c)
-    : embed(register_module("embed", torch::nn::Linear(c.features, c.embedding))),
-      gat(register_module("gat", torch::nn::ModuleList())),
-      encoder(register_module("encoder", torch::nn::ModuleList())),
-      frontier(register_module("frontier", torch::nn::ModuleList())) {
+GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c) : config(c) {
+  // Registered in this order (parameter order is what soft_update and the weights messages
+  // between MPI ranks go by); the CNN+LSTM trunk has no node embedding.
+  if (c.cnn_lstm == 0)
+    embed = register_module("embed", torch::nn::Linear(c.features, c.embedding));
+  gat = register_module("gat", torch::nn::ModuleList());
+  encoder = register_module("encoder", torch::nn::ModuleList());
+  frontier = register_module("frontier", torch::nn::ModuleList());
   for (std::int64_t i = 0; i < c.gat_layers; ++i) gat->push_back(GatLayer(c.embedding, c.heads));
   for (std::int64_t i = 0; i < c.encoder_layers; ++i)
     encoder->push_back(EncoderLayer(c.embedding, c.heads));
@@ -189,9 +200,36 @@ GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c)
     pool1 = register_module("pool1", torch::nn::Linear(c.embedding, c.embedding));
     pool2 = register_module("pool2", torch::nn::Linear(c.embedding, c.embedding));
   }
+  if (c.cnn_lstm == 1) {
+    using torch::nn::Conv2dOptions;
+    conv1 = register_module("conv1", torch::nn::Conv2d(Conv2dOptions(c.features, 16, 3).padding(1)));
+    conv2 = register_module("conv2", torch::nn::Conv2d(Conv2dOptions(16, 32, 3).padding(1)));
+    const auto side = c.map_cells / 4;
+    code = register_module("code", torch::nn::Linear(32 * side * side, c.embedding));
+    lstm = register_module(
+        "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(c.embedding, c.embedding).batch_first(true)));
+  }
 }
 
-torch::Tensor GraphTrunkImpl::pooled(const GraphBatch& batch) {
+std::int64_t GraphTrunkImpl::summary_width() const {
+  return config.cnn_lstm ? config.embedding + config.slots() * config.features
+                         : 2 * config.embedding;
+}
+
+torch::Tensor GraphTrunkImpl::summary(const GraphBatch& batch) {
+  if (lstm) {
+    // Grid nodes f * C^2 + j * C + i, 3 columns each -> [B * T, F, C, C] images (row j, column i).
+    const auto B = batch.x.size(0), T = config.map_frames, C = config.map_cells;
+    const auto F = batch.x.size(2), S = config.slots();
+    const auto grid = batch.x.narrow(1, 0, T * C * C).reshape({B * T, C, C, F}).permute({0, 3, 1, 2});
+    auto y = torch::max_pool2d(torch::relu(conv1(grid)), 2);
+    y = torch::max_pool2d(torch::relu(conv2(y)), 2);
+    const auto codes = torch::relu(code(y.flatten(1))).view({B, T, -1});  // [B, T, E]
+    const auto out = std::get<0>(lstm(codes));                            // [B, T, E]
+    const auto last = out.select(1, T - 1);
+    const auto slots = batch.x.narrow(1, batch.x.size(1) - S, S).flatten(1);  // [B, S * F]
+    return torch::cat({last, slots}, -1);
+  }
   const auto q = pool2(torch::relu(pool1(torch::relu(embed(batch.x)))));  // [B, N, E]
   const auto real = batch.node_mask.unsqueeze(-1);                        // [B, N, 1]
   const auto count = real.sum(1).clamp_min(1).to(q.scalar_type());       // [B, 1]
@@ -238,9 +276,9 @@ torch::Tensor on_slots(const torch::Tensor& values, const GraphBatch& batch, dou
 
 ActorImpl::ActorImpl(const NetworkConfig& c)
     : config(c), trunk(register_module("trunk", GraphTrunk(c))) {
-  if (c.graph_pooling == 1) {
-    head1 = register_module("head1", torch::nn::Linear(2 * c.embedding, c.embedding));
-    head2 = register_module("head2", torch::nn::Linear(c.embedding, direction_count));
+  if (c.slots() > 0) {
+    head1 = register_module("head1", torch::nn::Linear(trunk->summary_width(), c.embedding));
+    head2 = register_module("head2", torch::nn::Linear(c.embedding, c.slots()));
   } else {
     query = register_module("query", torch::nn::Linear(c.embedding, c.embedding));
     key = register_module("key", torch::nn::Linear(c.embedding, c.embedding));
@@ -250,7 +288,7 @@ ActorImpl::ActorImpl(const NetworkConfig& c)
 torch::Tensor ActorImpl::forward(const GraphBatch& batch) {
   const auto off = -std::numeric_limits<float>::infinity();
   if (head1) {
-    const auto logits = 10.0 * torch::tanh(head2(torch::relu(head1(trunk->pooled(batch)))));
+    const auto logits = 10.0 * torch::tanh(head2(torch::relu(head1(trunk->summary(batch)))));
     return on_slots(logits, batch, off).masked_fill(batch.action_mask.logical_not(), off);
   }
   const auto h = trunk(batch);
@@ -263,9 +301,9 @@ torch::Tensor ActorImpl::forward(const GraphBatch& batch) {
 
 CriticImpl::CriticImpl(const NetworkConfig& c)
     : config(c), trunk(register_module("trunk", GraphTrunk(c))) {
-  if (c.graph_pooling == 1) {
-    head1 = register_module("head1", torch::nn::Linear(2 * c.embedding, c.embedding));
-    head2 = register_module("head2", torch::nn::Linear(c.embedding, direction_count));
+  if (c.slots() > 0) {
+    head1 = register_module("head1", torch::nn::Linear(trunk->summary_width(), c.embedding));
+    head2 = register_module("head2", torch::nn::Linear(c.embedding, c.slots()));
   } else {
     hidden = register_module("hidden", torch::nn::Linear(2 * c.embedding, c.embedding));
     value = register_module("value", torch::nn::Linear(c.embedding, 1));
@@ -274,7 +312,7 @@ CriticImpl::CriticImpl(const NetworkConfig& c)
 
 torch::Tensor CriticImpl::forward(const GraphBatch& batch) {
   if (head1) {
-    const auto q = head2(torch::relu(head1(trunk->pooled(batch))));
+    const auto q = head2(torch::relu(head1(trunk->summary(batch))));
     return on_slots(q, batch, 0.0).masked_fill(batch.action_mask.logical_not(), 0.0);
   }
   const auto h = trunk(batch);
@@ -383,7 +421,8 @@ void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig&
   archive.write(format_key, c10::IValue(std::string(weights_format)));
   archive.write(config_key, torch::tensor({c.embedding, c.heads, c.gat_layers, c.encoder_layers,
                                            c.frontier_layers, c.hops, c.features,
-                                           c.planner_inputs, c.pointnet, c.graph_pooling},
+                                           c.planner_inputs, c.pointnet, c.graph_pooling,
+                                           c.cnn_lstm, c.map_frames, c.map_cells},
                                           torch::kInt64));
 }
 
@@ -397,8 +436,9 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
                                                   std::string(weights_format) + "' missing)");
   torch::Tensor t;
   // 7 entries: files written before planner_inputs existed (planner_inputs 0); 8: before
-  // pointnet (0); 9: before graph_pooling (0).
-  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) < 7 || t.size(0) > 10 ||
+  // pointnet (0); 9: before graph_pooling (0); 10: before cnn_lstm, map_frames and map_cells
+  // (0 and the defaults).
+  if (!archive.try_read(config_key, t) || t.dim() != 1 || t.size(0) < 7 || t.size(0) > 13 ||
       t.scalar_type() != torch::kInt64)
     return make_error(Errc::invalid_input, file + ": the network config record is missing or "
                                                   "malformed");
@@ -407,7 +447,8 @@ Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
   static constexpr const char* names[] = {"embedding",       "heads", "gat_layers",
                                           "encoder_layers",  "frontier_layers", "hops",
                                           "features",        "planner_inputs",
-                                          "pointnet",        "graph_pooling"};
+                                          "pointnet",        "graph_pooling",
+                                          "cnn_lstm",        "map_frames",      "map_cells"};
   const auto v = t.accessor<std::int64_t, 1>();
   ParamBlock block;
   block.path = "network_config";

@@ -201,17 +201,22 @@ TEST_CASE("the Graph Pooling network maps the pooled graph to the eight directio
   fs::remove_all(dir);
 }
 
-TEST_CASE("Graph Pooling gradients reach every parameter through the slots",
+TEST_CASE("fixed-head gradients reach every parameter through the slots",
           "[learned][network][gradient]") {
   auto c = small_config();
-  c.graph_pooling = 1;
   c.gat_layers = c.encoder_layers = c.frontier_layers = 0;
+  const bool pooling = GENERATE(true, false);
+  CAPTURE(pooling);
+  (pooling ? c.graph_pooling : c.cnn_lstm) = 1;
+  c.map_frames = 2;
+  c.map_cells = 4;
   torch::manual_seed(2);
   Actor actor(c);
   Critic critic(c);
-  PolicyInput a = test::random_graph(5, direction_count, 7);
+  // Graph Pooling takes graphs of any size; CNN+LSTM 2 maps of 4 x 4 nodes + 8 slots.
+  PolicyInput a = test::random_graph(pooling ? 5 : 32, 8, 7);
   a.action_indices.resize(5);
-  const PolicyInput b = test::random_graph(9, direction_count, 8);
+  const PolicyInput b = test::random_graph(pooling ? 9 : 32, 8, 8);
   const PolicyInput* graphs[] = {&a, &b};
   const auto batch = make_batch(graphs, c);
   const auto w = torch::randn({2, batch.x.size(1)});
@@ -224,6 +229,74 @@ TEST_CASE("Graph Pooling gradients reach every parameter through the slots",
       REQUIRE(p.value().grad().defined());
       CHECK(p.value().grad().abs().sum().item<float>() > 0.0f);
     }
+}
+
+TEST_CASE("the CNN+LSTM network reads the map sequence and the eight weight slots",
+          "[learned][network]") {
+  auto c = small_config();
+  c.cnn_lstm = 1;
+  c.map_frames = 2;
+  c.map_cells = 8;
+  REQUIRE_FALSE(c.validate().ok());  // still has attention layers
+  c.gat_layers = c.encoder_layers = c.frontier_layers = 0;
+  REQUIRE(c.validate().ok());
+  c.map_cells = 6;
+  CHECK_THAT(c.validate().error().message, Catch::Contains("multiple of 4"));
+  c.map_cells = 8;
+  torch::manual_seed(7);
+  Actor actor(c);
+  Critic critic(c);
+  // 2 maps of 8 x 8 grid nodes, then the 8 slots (random_graph's last nodes are its actions).
+  const PolicyInput a = test::random_graph(128, weight_count, 11);
+  const PolicyInput b = test::random_graph(128, weight_count, 12);
+  const PolicyInput* alone[] = {&a};
+  const PolicyInput* both[] = {&a, &b};
+  torch::NoGradGuard ng;
+  const auto la = actor(make_batch(alone, c))[0];
+  const auto lb = actor(make_batch(both, c))[0];
+  const auto qa = critic(make_batch(alone, c))[0];
+  CHECK(std::isinf(la[5].item<float>()));
+  CHECK(qa[5].item<float>() == 0.0f);
+  for (const auto i : a.action_indices) {  // batching changes nothing
+    CHECK(std::isfinite(la[i].item<float>()));
+    CHECK(la[i].item<float>() == Approx(lb[i].item<float>()).margin(1e-5));
+  }
+  // The oldest map, the newest map and a slot's features all reach the outputs.
+  auto changes = [&](Eigen::Index row) {
+    PolicyInput m = a;
+    m.features(row, 0) = -m.features(row, 0);
+    m.features(row, 1) = -m.features(row, 1);
+    const PolicyInput* one[] = {&m};
+    const auto lm = actor(make_batch(one, c))[0];
+    int changed = 0;
+    for (const auto i : a.action_indices)
+      changed += std::abs(lm[i].item<float>() - la[i].item<float>()) > 1e-6;
+    return changed;
+  };
+  CHECK(changes(10) > 0);       // map 0
+  CHECK(changes(64 + 27) > 0);  // map 1
+  CHECK(changes(130) > 0);      // slot 2
+  // A masked slot is -inf; the others keep their values.
+  PolicyInput masked = a;
+  masked.action_indices.erase(masked.action_indices.begin());
+  const PolicyInput* m[] = {&masked};
+  const auto lm = actor(make_batch(m, c))[0];
+  CHECK(std::isinf(lm[a.action_indices[0]].item<float>()));
+  for (const auto i : masked.action_indices) CHECK(lm[i].item<float>() == la[i].item<float>());
+  // Another layout (other frames or cells, or another extractor) is refused by name.
+  const PolicyInput other = test::random_graph(100, weight_count, 13);
+  const PolicyInput* o[] = {&other};
+  CHECK_THROWS_WITH(make_batch(o, c), Catch::Contains("108 nodes, not 136") &&
+                                          Catch::Contains("local_maps (frames 2, cells 8)"));
+  // Its weights file rebuilds it.
+  const auto dir = temp_dir("cnn_lstm");
+  REQUIRE(save_actor(actor, (dir / "c.pt").string()).ok());
+  auto loaded = load_actor((dir / "c.pt").string());
+  REQUIRE(loaded.ok());
+  CHECK((*loaded)->config == c);
+  const auto lr = (*loaded)(make_batch(alone, c))[0];
+  for (const auto i : a.action_indices) CHECK(la[i].item<float>() == lr[i].item<float>());
+  fs::remove_all(dir);
 }
 
 TEST_CASE("network gradients match finite differences", "[learned][network][gradient]") {

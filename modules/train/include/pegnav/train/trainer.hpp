@@ -58,7 +58,7 @@ struct TrainParams {
   // Network.
   std::int64_t embedding = 64, heads = 4, gat_layers = 1, encoder_layers = 2,
                frontier_layers = 1, hops = 7, planner_inputs = 0, pointnet = 0,
-               graph_pooling = 0;
+               graph_pooling = 0, cnn_lstm = 0, map_frames = 4, map_cells = 16;
 
   static auto fields() {
     using P = TrainParams;
@@ -131,7 +131,15 @@ struct TrainParams {
         param("graph_pooling", &P::graph_pooling,
               "1: the Graph Pooling baseline's network (Table IV; with the direction_actions "
               "extractor; gat_layers, encoder_layers and frontier_layers 0)")
-            .in(0, 1)};
+            .in(0, 1),
+        param("cnn_lstm", &P::cnn_lstm,
+              "1: the CNN+LSTM baseline's network (Table IV; with the local_maps extractor; "
+              "gat_layers, encoder_layers and frontier_layers 0)")
+            .in(0, 1),
+        param("map_frames", &P::map_frames, "cnn_lstm: local maps per input (local_maps frames)")
+            .in(1, 16),
+        param("map_cells", &P::map_cells, "cnn_lstm: grid nodes per map side (local_maps cells)")
+            .in(4, 64)};
   }
   Result<void> validate() const { return network().validate(); }
   learned::NetworkConfig network() const {
@@ -145,6 +153,9 @@ struct TrainParams {
     c.planner_inputs = planner_inputs;
     c.pointnet = pointnet;
     c.graph_pooling = graph_pooling;
+    c.cnn_lstm = cnn_lstm;
+    c.map_frames = map_frames;
+    c.map_cells = map_cells;
     c.features = feature::count + learned::planner_columns(planner_inputs);
     return c;
   }
