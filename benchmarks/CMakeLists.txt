@@ -3,7 +3,7 @@ file(GLOB PEGNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_b
 add_executable(pegnav_bench ${PEGNAV_BENCH_SOURCES})
 target_link_libraries(pegnav_bench PRIVATE pegnav::plugin pegnav_policy_nearest_to_goal
                                            benchmark::benchmark benchmark::benchmark_main)
-foreach(_m world sim mapgen roadmap viz nav)
+foreach(_m world geodesic sim mapgen roadmap viz nav)
   if(TARGET pegnav_${_m})
     target_link_libraries(pegnav_bench PRIVATE pegnav::${_m})
   endif()

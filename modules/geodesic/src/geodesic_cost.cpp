@@ -56,21 +56,29 @@ std::uint64_t grid_fingerprint(const OccupancyGrid& g) {
 const DistanceField& GoalFieldCache::get(const OccupancyGrid& grid, Point2 goal, double clearance,
                                          bool unknown_as_free) {
   const Key key{grid_fingerprint(grid), goal, clearance, unknown_as_free};
-  if (key_ && *key_ == key) return field_;
+  if (key_ && *key_ == key) return field_.field();
+  const bool same_task = key_ && key_->goal == goal && key_->clearance == clearance &&
+                         key_->unknown_as_free == unknown_as_free && !zero_clearance_;
   grid_ = grid;
   if (unknown_as_free)
     for (Cell& c : grid_.cells())
       if (c == Cell::unknown) c = Cell::free;
-  field_ = geodesic_field(grid_, goal, clearance);
+  key_ = key;
+  const CellIndex at = grid_.to_cell(goal);
+  if (same_task && field_.update(grid_)) {
+    ++computations_;
+    ++updates_;
+    if (field_.field().reachable(at)) return field_.field();
+  }
+  field_.compute(grid_, goal, clearance);
   ++computations_;
   zero_clearance_ = false;
-  if (clearance > 0.0 && !field_.reachable(grid_.to_cell(goal))) {
-    field_ = geodesic_field(grid_, goal, 0.0);
+  if (clearance > 0.0 && !field_.field().reachable(at)) {
+    field_.compute(grid_, goal, 0.0);
     ++computations_;
     zero_clearance_ = true;
   }
-  key_ = key;
-  return field_;
+  return field_.field();
 }
 
 double field_distance(const DistanceField& field, const OccupancyGrid& grid, Point2 p,

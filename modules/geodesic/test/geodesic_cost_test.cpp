@@ -32,10 +32,16 @@ TEST_CASE("the goal field is computed once per grid content and recomputed when 
   cache.get(belief, {25, 10}, 0.25, true);
   cache.get(belief, {25, 10}, 0.25, true);
   CHECK(cache.computations() == 1);
-  // Any change of the grid's content invalidates the field.
+  // Any change of the grid's content invalidates the field; the same goal's field is
+  // repaired, to what a new computation gives.
   belief.set({10, 10}, Cell::occupied);
-  cache.get(belief, {25, 10}, 0.25, true);
+  const DistanceField& repaired = cache.get(belief, {25, 10}, 0.25, true);
   CHECK(cache.computations() == 2);
+  CHECK(cache.updates() == 1);
+  OccupancyGrid optimistic = belief;
+  for (Cell& c : optimistic.cells())
+    if (c == Cell::unknown) c = Cell::free;
+  CHECK(repaired.metres == geodesic_field(optimistic, {25, 10}, 0.25).metres);
   cache.clear();
   cache.get(belief, {25, 10}, 0.25, true);
   CHECK(cache.computations() == 3);

@@ -43,6 +43,41 @@ constexpr std::array<Move, 16> moves = {{
     {1, -2, s5, 2, {{0, -1}, {1, -1}}},  {-1, -2, s5, 2, {{0, -1}, {-1, -1}}},
 }};
 
+/// Offsets (i, j) of the cells whose square lies closer than `r` cells to a cell centre: a
+/// non-free cell at such an offset blocks the cell (the disc is symmetric).
+std::vector<std::array<int, 2>> clearance_disc(double r) {
+  const double r2 = r * r;
+  const int reach = static_cast<int>(std::ceil(r + 0.5));
+  std::vector<std::array<int, 2>> disc;
+  for (int j = -reach; j <= reach; ++j)
+    for (int i = -reach; i <= reach; ++i) {
+      const double ex = std::max(std::abs(i) - 0.5, 0.0), ey = std::max(std::abs(j) - 0.5, 0.0);
+      if (ex * ex + ey * ey < r2) disc.push_back({i, j});
+    }
+  return disc;
+}
+
+/// Whether a disc of `r` cells centred on cell (x, y) fits: the cell is free, the grid's border
+/// is at least r away and no non-free cell lies in the disc. What compute_passable computes
+/// for every cell at once, for one cell.
+bool passable_at(const OccupancyGrid& grid, double r, const std::vector<std::array<int, 2>>& disc,
+                 int x, int y) {
+  const int w = grid.width(), h = grid.height();
+  const auto free_at = [&](int cx, int cy) {
+    return grid.cells()[static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) +
+                        static_cast<std::size_t>(cx)] == Cell::free;
+  };
+  if (!free_at(x, y)) return false;
+  if (!(r > 0.0)) return true;
+  const double edge = std::min(std::min(x + 0.5, w - x - 0.5), std::min(y + 0.5, h - y - 0.5));
+  if (edge < r) return false;
+  for (const auto& d : disc) {
+    const int nx = x + d[0], ny = y + d[1];
+    if (nx >= 0 && ny >= 0 && nx < w && ny < h && !free_at(nx, ny)) return false;
+  }
+  return true;
+}
+
 /// passable_cells() into `out`, laid out with a border of `border` blocked cells.
 void compute_passable(const OccupancyGrid& grid, double clearance, int border,
                       std::vector<std::uint8_t>& out) {
@@ -61,16 +96,7 @@ void compute_passable(const OccupancyGrid& grid, double clearance, int border,
   }
   if (!(clearance > 0.0) || w == 0 || h == 0) return;
   const double r = clearance / grid.resolution();  // cells
-  const double r2 = r * r;
-  // Distance from a cell centre to the square of a cell at offset (i, j): a wall cell blocks
-  // the cells whose centres lie closer than r to its square.
-  const int reach = static_cast<int>(std::ceil(r + 0.5));
-  std::vector<std::array<int, 2>> disc;
-  for (int j = -reach; j <= reach; ++j)
-    for (int i = -reach; i <= reach; ++i) {
-      const double ex = std::max(std::abs(i) - 0.5, 0.0), ey = std::max(std::abs(j) - 0.5, 0.0);
-      if (ex * ex + ey * ey < r2) disc.push_back({i, j});
-    }
+  const std::vector<std::array<int, 2>> disc = clearance_disc(r);
   const std::vector<std::uint8_t> free_cells = out;
   auto free_at = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < w && y < h && free_cells[at(x, y)];
@@ -103,21 +129,42 @@ std::optional<CellIndex> cell_of(const OccupancyGrid& grid, Point2 p) {
   return grid.to_cell(p);
 }
 
+}  // namespace
+
+/// The arrays of a search on the padded grid: a thread's scratch space, or the lasting state of
+/// a `GeodesicField`.
+struct SearchBuffers {
+  std::vector<std::uint8_t> pass, state, parent;
+  std::vector<float> dist;
+  std::vector<std::vector<std::uint32_t>> buckets;  ///< GeodesicField::update's queue
+};
+
+namespace {
+
 /// The search state on the padded grid.
 class Search {
  public:
-  Search(const OccupancyGrid& grid, double clearance)
+  /// A search on the thread's scratch buffers.
+  Search(const OccupancyGrid& grid, double clearance) : Search(grid, clearance, buffers(), true) {
+    scratch_ = true;
+  }
+  /// A search on `b`; with `fresh` the passable cells are computed and the labels cleared,
+  /// else `b` holds them from an earlier search on this grid's geometry.
+  Search(const OccupancyGrid& grid, double clearance, SearchBuffers& b, bool fresh)
       : grid_(grid),
         w_(grid.width()),
         h_(grid.height()),
         pw_(w_ + 2 * pad),
-        pass_(buffers().pass),
-        state_(buffers().state),
-        parent_(buffers().parent),
-        dist_(buffers().dist) {
-    compute_passable(grid, clearance, pad, pass_);
-    dist_.clear();
-    state_.clear();
+        pass_(b.pass),
+        state_(b.state),
+        parent_(b.parent),
+        dist_(b.dist),
+        buckets_(b.buckets) {
+    if (fresh) {
+      compute_passable(grid, clearance, pad, pass_);
+      dist_.clear();
+      state_.clear();
+    }
     for (std::size_t m = 0; m < moves.size(); ++m) {
       off_[m] = moves[m].dy * pw_ + moves[m].dx;
       for (int k = 0; k < moves[m].nvia; ++k)
@@ -129,7 +176,7 @@ class Search {
   /// Keeps the buffers of dataset-sized maps only: a 4000 x 3000 ROS map would otherwise pin
   /// ~80 MB per thread for the rest of the process.
   ~Search() {
-    if (pass_.size() > keep_cells) {
+    if (scratch_ && pass_.size() > keep_cells) {
       for (auto* v : {&pass_, &state_, &parent_}) std::vector<std::uint8_t>().swap(*v);
       std::vector<float>().swap(dist_);
     }
@@ -193,6 +240,136 @@ class Search {
       current.clear();
     }
     return true;
+  }
+
+  /// After a `run(..., parents = true)` on the previous grid, with `pass_` now the new grid's
+  /// and `blocked` / `opened` the padded cells whose passability changed: relabels what the
+  /// change affects so that `dist_` is again the fixed point d(v) = min over legal moves
+  /// u -> v of d(u) + cost (d(source) unchanged), which is what `run` computes and is unique
+  /// for positive costs, hence the same floats a new run gives. The labels that depended on a
+  /// blocked cell or move (its descendants in the parent tree) are cleared and reseeded from
+  /// their neighbours; then a Dijkstra from those seeds and the cells around the opened ones
+  /// lowers every label that can be. Appends every relabelled cell to `changed` (a cell may be
+  /// listed more than once). The source's cell must not be among the changes.
+  void repair(const std::vector<std::uint32_t>& blocked, const std::vector<std::uint32_t>& opened,
+              std::vector<std::uint32_t>& changed) {
+    constexpr std::uint8_t none = 255, marked = 3;
+    const std::size_t first = changed.size();
+    std::vector<std::uint32_t> stack;
+    // Another neighbour giving v the same label (a tie, common on a grid) keeps it: v then
+    // hangs from that one, and goes with it if it is invalidated later.
+    auto keeps = [&](std::uint32_t v) {
+      if (!pass_[v]) return false;
+      for (std::size_t m = 0; m < moves.size(); ++m) {
+        const long u = static_cast<long>(v) - off_[m];
+        if (state_[static_cast<std::size_t>(u)] == marked || !legal(u, m)) continue;
+        const float du = dist_[static_cast<std::size_t>(u)];
+        if (du < inf && du + moves[m].cost == dist_[v] && pass_[static_cast<std::size_t>(u)]) {
+          parent_[v] = static_cast<std::uint8_t>(m);
+          return true;
+        }
+      }
+      return false;
+    };
+    auto invalidate = [&](std::uint32_t v) {
+      if (state_[v] == marked) return;
+      state_[v] = marked;
+      dist_[v] = inf;
+      parent_[v] = none;
+      changed.push_back(v);
+      stack.push_back(v);
+    };
+    auto orphan = [&](std::uint32_t v) {
+      if (state_[v] != marked && !keeps(v)) invalidate(v);
+    };
+    for (const std::uint32_t b : blocked) {
+      invalidate(b);
+      // Moves whose segment crosses b: their end's label may rest on them.
+      for (std::size_t m = 0; m < moves.size(); ++m)
+        for (int k = 0; k < moves[m].nvia; ++k) {
+          const long u = static_cast<long>(b) - via_[m][static_cast<std::size_t>(k)];
+          const long v = u + off_[m];
+          if (parent_[static_cast<std::size_t>(v)] == m) orphan(static_cast<std::uint32_t>(v));
+        }
+    }
+    while (!stack.empty()) {  // the descendants of what was invalidated
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      for (std::size_t m = 0; m < moves.size(); ++m) {
+        const long v = static_cast<long>(x) + off_[m];
+        if (parent_[static_cast<std::size_t>(v)] == m) orphan(static_cast<std::uint32_t>(v));
+      }
+    }
+    // Exact bucket queue as in `run` (every move is at least one cell long), over the whole
+    // range of labels since the seeds lie anywhere in it.
+    auto& buckets = buckets_;
+    long lowest = std::numeric_limits<long>::max(), highest = -1;
+    auto push = [&](float d, std::uint32_t v) {
+      const long k = static_cast<long>(d);
+      if (k >= static_cast<long>(buckets.size())) buckets.resize(static_cast<std::size_t>(k) + 64);
+      buckets[static_cast<std::size_t>(k)].push_back(v);
+      lowest = std::min(lowest, k);
+      highest = std::max(highest, k);
+    };
+    // Best label of v over its neighbours' current labels; true when it lowered v's.
+    auto reseed = [&](std::uint32_t v) {
+      if (!pass_[v]) return false;
+      float best = dist_[v];
+      std::uint8_t from = parent_[v];
+      for (std::size_t m = 0; m < moves.size(); ++m) {
+        const long u = static_cast<long>(v) - off_[m];
+        const float du = dist_[static_cast<std::size_t>(u)];
+        if (!(du < inf) || !legal(u, m)) continue;
+        const float nd = du + moves[m].cost;
+        if (nd < best) {
+          best = nd;
+          from = static_cast<std::uint8_t>(m);
+        }
+      }
+      if (!(best < dist_[v])) return false;
+      dist_[v] = best;
+      parent_[v] = from;
+      push(best, v);
+      return true;
+    };
+    const std::size_t invalidated = changed.size();
+    for (std::size_t i = first; i < invalidated; ++i) reseed(changed[i]);
+    for (const std::uint32_t o : opened)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          const auto v = static_cast<std::uint32_t>(static_cast<long>(o) + dy * pw_ + dx);
+          if (reseed(v)) changed.push_back(v);
+        }
+    constexpr std::uint8_t settled = 5;
+    for (long k = lowest; k <= highest; ++k) {
+      auto& current = buckets[static_cast<std::size_t>(k)];
+      for (std::size_t j = 0; j < current.size(); ++j) {  // labels in [k, k + 1) are final
+        const std::uint32_t v = current[j];
+        const float d = dist_[v];
+        if (state_[v] == settled || static_cast<long>(d) != k) continue;  // stale copy
+        state_[v] = settled;
+        for (std::size_t m = 0; m < moves.size(); ++m) {
+          const std::uint32_t w = static_cast<std::uint32_t>(static_cast<long>(v) + off_[m]);
+          if (!pass_[w] || !legal(static_cast<long>(v), m)) continue;
+          const float nd = d + moves[m].cost;
+          if (nd < dist_[w]) {
+            dist_[w] = nd;
+            parent_[w] = static_cast<std::uint8_t>(m);
+            push(nd, w);
+            changed.push_back(w);
+          }
+        }
+      }
+      current.clear();
+    }
+    for (std::size_t i = first; i < changed.size(); ++i) state_[changed[i]] = 0;
+  }
+
+  /// Whether move m from padded cell u has its crossed cells passable (its ends are checked by
+  /// the caller).
+  bool legal(long u, std::size_t m) const {
+    return !moves[m].nvia || (pass_[static_cast<std::size_t>(u + via_[m][0])] &&
+                              pass_[static_cast<std::size_t>(u + via_[m][1])]);
   }
 
   DistanceField field() const {
@@ -266,14 +443,11 @@ class Search {
  private:
   /// Reused across calls on a thread: a 640 x 480 search touches ~3 MB, and fresh pages cost
   /// more than the search itself on a virtual machine.
-  struct Buffers {
-    std::vector<std::uint8_t> pass, state, parent;
-    std::vector<float> dist;
-  };
-  static Buffers& buffers() {
-    thread_local Buffers b;
+  static SearchBuffers& buffers() {
+    thread_local SearchBuffers b;
     return b;
   }
+  bool scratch_ = false;
 
   const OccupancyGrid& grid_;
   int w_, h_, pw_;
@@ -281,6 +455,7 @@ class Search {
   std::vector<std::uint8_t>& state_;
   std::vector<std::uint8_t>& parent_;
   std::vector<float>& dist_;
+  std::vector<std::vector<std::uint32_t>>& buckets_;
   std::array<long, 16> off_{};
   std::array<std::array<long, 2>, 16> via_{};
   std::size_t source_ = 0;
@@ -306,6 +481,90 @@ DistanceField geodesic_field(const OccupancyGrid& grid, Point2 source, double cl
   Search s(grid, clearance);
   s.run(source, npos, false);
   return s.field();
+}
+
+GeodesicField::GeodesicField() : buffers_(std::make_unique<SearchBuffers>()) {}
+GeodesicField::~GeodesicField() = default;
+GeodesicField::GeodesicField(GeodesicField&&) noexcept = default;
+GeodesicField& GeodesicField::operator=(GeodesicField&&) noexcept = default;
+
+void GeodesicField::compute(const OccupancyGrid& grid, Point2 source, double clearance) {
+  if (!buffers_) buffers_ = std::make_unique<SearchBuffers>();
+  Search s(grid, clearance, *buffers_, true);
+  s.run(source, npos, true);
+  field_ = s.field();
+  width_ = grid.width();
+  height_ = grid.height();
+  resolution_ = grid.resolution();
+  origin_ = grid.origin();
+  clearance_ = clearance;
+  source_ = source;
+  const auto cell = cell_of(grid, source);
+  valid_ = cell && s.passable(cell->x, cell->y);
+  if (valid_) source_cell_ = s.padded(cell->x, cell->y);
+  free_.resize(grid.cells().size());
+  for (std::size_t i = 0; i < free_.size(); ++i) free_[i] = grid.cells()[i] == Cell::free;
+  relabelled_ = field_.metres.size();
+}
+
+bool GeodesicField::update(const OccupancyGrid& grid) {
+  if (!valid_ || grid.width() != width_ || grid.height() != height_ ||
+      grid.resolution() != resolution_ || !(grid.origin() == origin_))
+    return false;
+  const int w = width_;
+  const int pw = w + 2 * pad;
+  const auto padded = [&](int x, int y) {
+    return static_cast<std::uint32_t>((y + pad) * pw + x + pad);
+  };
+  // The cells whose free state changed, and the cells whose passability they can change.
+  const double r = clearance_ / resolution_;
+  const auto disc = r > 0.0 ? clearance_disc(r) : std::vector<std::array<int, 2>>{{0, 0}};
+  std::vector<std::uint8_t>& pass = buffers_->pass;
+  std::vector<std::uint32_t> blocked, opened, seen;
+  const auto& cells = grid.cells();
+  std::vector<std::uint8_t>& state = buffers_->state;  // 4: looked at in this update
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::uint8_t now = cells[i] == Cell::free;
+    if (now == free_[i]) continue;
+    free_[i] = now;
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(w));
+    for (const auto& d : disc) {
+      const int nx = x + d[0], ny = y + d[1];
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      const std::uint32_t v = padded(nx, ny);
+      if (state[v] == 4) continue;
+      seen.push_back(v);
+      state[v] = 4;
+      const std::uint8_t p = passable_at(grid, r, disc, nx, ny);
+      if (p == pass[v]) continue;
+      pass[v] = p;
+      (p ? opened : blocked).push_back(v);
+    }
+  }
+  for (const std::uint32_t v : seen) state[v] = 0;
+  if (blocked.empty() && opened.empty()) {
+    relabelled_ = 0;
+    return true;
+  }
+  if (!pass[source_cell_]) {
+    valid_ = false;  // the source's cell changed: only a new computation knows the field
+    return false;
+  }
+  Search s(grid, clearance_, *buffers_, false);
+  std::vector<std::uint32_t> changed;
+  s.repair(blocked, opened, changed);
+  const float res = static_cast<float>(resolution_);
+  const auto& dist = buffers_->dist;
+  for (const std::uint32_t v : changed) {
+    const long x = static_cast<long>(v % static_cast<std::uint32_t>(pw)) - pad;
+    const long y = static_cast<long>(v / static_cast<std::uint32_t>(pw)) - pad;
+    const float d = dist[v];
+    field_.metres[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                  static_cast<std::size_t>(x)] = d < inf ? d * res : inf;
+  }
+  relabelled_ = changed.size();
+  return true;
 }
 
 std::vector<Point2> shortest_path(const OccupancyGrid& grid, Point2 a, Point2 b,

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "pegnav/world/geodesic.hpp"
@@ -279,4 +280,86 @@ TEST_CASE("distances scale with resolution and origin", "[world][geodesic]") {
   CHECK(a.x == Approx(-2.975));
   CHECK(*shortest_path_length(g, a, b) == Approx(0.45));
   CHECK(geodesic_field(g, a).at({9, 1}) == Approx(0.45));
+}
+
+namespace {
+
+/// A 120 x 90 grid at 0.2 m: walls with doors, scattered blocks, some unknown cells.
+OccupancyGrid random_walls(std::mt19937_64& rng) {
+  OccupancyGrid g(120, 90, 0.2, {1.0, -2.0}, Cell::free);
+  std::uniform_int_distribution<int> x(0, 119), y(0, 89), len(5, 40), kind(0, 9);
+  for (int k = 0; k < 14; ++k) {
+    const int x0 = x(rng), y0 = y(rng), l = len(rng);
+    const bool vertical = kind(rng) < 5;
+    for (int i = 0; i < l; ++i)
+      if (i % 13 < 10)  // a door every 13 cells
+        g.set(vertical ? CellIndex{x0, y0 + i} : CellIndex{x0 + i, y0}, Cell::occupied);
+  }
+  for (int k = 0; k < 30; ++k) g.set({x(rng), y(rng)}, kind(rng) < 7 ? Cell::occupied : Cell::unknown);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("GeodesicField::update gives the field a new computation gives, float for float",
+          "[world][geodesic][incremental]") {
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<int> x(0, 119), y(0, 89), size(0, 6), kind(0, 9);
+  const Point2 source{12.3, 6.1};
+  std::size_t repaired = 0, updates = 0, cells = 0;
+  for (const double clearance : {0.0, 0.25, 0.5}) {
+    for (int map = 0; map < 4; ++map) {
+      OccupancyGrid g = random_walls(rng);
+      for (int dy = -3; dy <= 3; ++dy)  // keep the source's surroundings free
+        for (int dx = -3; dx <= 3; ++dx) g.set({56 + dx, 40 + dy}, Cell::free);
+      GeodesicField f;
+      f.compute(g, source, clearance);
+      REQUIRE(f.field().metres == geodesic_field(g, source, clearance).metres);
+      for (int step = 0; step < 40; ++step) {
+        // A square of cells changes: blocked, opened or made unknown; now and then a long
+        // wall (a corridor found closed) or its removal.
+        const Cell to = kind(rng) < 5 ? Cell::occupied : kind(rng) < 8 ? Cell::free : Cell::unknown;
+        const int x0 = x(rng), y0 = y(rng), s = size(rng);
+        if (kind(rng) == 0) {
+          for (int i = 0; i < 90; ++i) g.set({x0, i}, to);
+        } else {
+          for (int j = 0; j <= s; ++j)
+            for (int i = 0; i <= s; ++i) g.set({x0 + i, y0 + j}, to);
+        }
+        for (int dy = -3; dy <= 3; ++dy)
+          for (int dx = -3; dx <= 3; ++dx) g.set({56 + dx, 40 + dy}, Cell::free);
+        CAPTURE(clearance, map, step);
+        REQUIRE(f.update(g));
+        const DistanceField fresh = geodesic_field(g, source, clearance);
+        REQUIRE(f.field().metres.size() == fresh.metres.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < fresh.metres.size(); ++i)
+          differ += f.field().metres[i] != fresh.metres[i];
+        CHECK(differ == 0);
+        repaired += f.relabelled();
+        cells += fresh.metres.size();
+        ++updates;
+      }
+    }
+  }
+  // Small edits relabel a small part of the field on average.
+  CHECK(repaired < cells / 4);
+  INFO(repaired << " of " << cells << " cells relabelled over " << updates << " updates");
+}
+
+TEST_CASE("GeodesicField::update refuses what it cannot repair", "[world][geodesic][incremental]") {
+  OccupancyGrid g(40, 30, 0.2, {}, Cell::free);
+  GeodesicField f;
+  CHECK_FALSE(f.update(g));  // nothing computed
+  f.compute(g, {4.0, 3.0}, 0.25);
+  CHECK(f.update(g));  // nothing changed
+  CHECK(f.relabelled() == 0);
+  OccupancyGrid other(41, 30, 0.2, {}, Cell::free);
+  CHECK_FALSE(f.update(other));  // another geometry
+  g.set(g.to_cell({4.0, 3.0}), Cell::occupied);
+  const auto before = f.field().metres;
+  CHECK_FALSE(f.update(g));  // the source's own cell is blocked now
+  CHECK(f.field().metres == before);
+  f.compute(g, {4.0, 3.0}, 0.25);  // all unreachable: not updatable
+  CHECK_FALSE(f.update(g));
 }

@@ -25,17 +25,24 @@ std::vector<double> roadmap_distances(const Roadmap& g, RoadmapVertex source);
 std::uint64_t grid_fingerprint(const OccupancyGrid& g);
 
 /// The geodesic field from the goal over `grid` (optionally with unknown cells read as free),
-/// recomputed only when the grid's content, the goal or the clearance change.
+/// brought up to date only when the grid's content, the goal or the clearance change. When
+/// only the content changed (the same goal, clearance and geometry: a belief that grew), the
+/// last field is repaired where the changed cells affect it (`GeodesicField::update`) instead
+/// of computed again; the result is the same field.
 class GoalFieldCache {
  public:
   /// Tries the robot clearance first; when the goal itself is inside the inflated obstacles
   /// (a goal near a wall) it falls back to clearance 0, so a reachable goal never looks cut
-  /// off. `fallback_clearance()` tells which one was used.
+  /// off. `used_zero_clearance()` tells which one was used.
   const DistanceField& get(const OccupancyGrid& grid, Point2 goal, double clearance,
                            bool unknown_as_free);
   void clear() noexcept { key_.reset(); }
-  /// Fields computed since construction (for tests of the caching).
+  /// Fields computed or repaired since construction (for tests of the caching).
   std::size_t computations() const noexcept { return computations_; }
+  /// Of those, the repairs of the previous field.
+  std::size_t updates() const noexcept { return updates_; }
+  /// Cells the last computation or repair labelled (`GeodesicField::relabelled`).
+  std::size_t relabelled() const noexcept { return field_.relabelled(); }
   bool used_zero_clearance() const noexcept { return zero_clearance_; }
   const OccupancyGrid& grid() const noexcept { return grid_; }
 
@@ -49,9 +56,9 @@ class GoalFieldCache {
   };
   std::optional<Key> key_;
   OccupancyGrid grid_;  ///< the grid the field was computed on (unknown replaced if asked)
-  DistanceField field_;
+  GeodesicField field_;
   bool zero_clearance_ = false;
-  std::size_t computations_ = 0;
+  std::size_t computations_ = 0, updates_ = 0;
 };
 
 /// Geodesic distance from `p` to the field's source: the smallest field value + straight

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,43 @@ struct DistanceField {
 /// The source's own cell holds the distance from `source` to that cell's centre; a source
 /// outside passable space gives an all-infinite field.
 DistanceField geodesic_field(const OccupancyGrid& grid, Point2 source, double clearance = 0.0);
+
+struct SearchBuffers;
+
+/// A geodesic field kept up to date as its grid changes: `compute` is `geodesic_field`, and
+/// `update` brings the field to a new version of the grid (same geometry, source and
+/// clearance) by relabelling only the cells the changed cells affect — the labels that rested
+/// on a cell or move that became blocked, and the ones a newly passable cell can lower. The
+/// result is the field `geodesic_field` computes on the new grid, float for float (the labels
+/// are the unique fixed point of the same sums; modules/world/test/geodesic_test.cpp compares
+/// them over random edits). Cost: a comparison of the cells, then in proportion to the cells
+/// relabelled, which is most of the field when a change reroutes most of it.
+class GeodesicField {
+ public:
+  GeodesicField();
+  ~GeodesicField();
+  GeodesicField(GeodesicField&&) noexcept;
+  GeodesicField& operator=(GeodesicField&&) noexcept;
+
+  void compute(const OccupancyGrid& grid, Point2 source, double clearance = 0.0);
+  /// False when the field cannot be updated (nothing computed, another geometry, or the
+  /// source's own cell changed); the field is then unchanged and `compute` is the way on.
+  bool update(const OccupancyGrid& grid);
+  const DistanceField& field() const noexcept { return field_; }
+  /// Cells relabelled by the last update (for tests and benchmarks).
+  std::size_t relabelled() const noexcept { return relabelled_; }
+
+ private:
+  std::unique_ptr<SearchBuffers> buffers_;
+  std::vector<std::uint8_t> free_;  ///< the grid's free cells at the last compute / update
+  int width_ = 0, height_ = 0;
+  double resolution_ = 0.0, clearance_ = 0.0;
+  Point2 origin_{}, source_{};
+  std::size_t source_cell_ = 0;  ///< padded index
+  bool valid_ = false;
+  DistanceField field_;
+  std::size_t relabelled_ = 0;
+};
 
 /// Shortest free-space path length between two points (nullopt when not connected).
 /// The length of `shortest_path(grid, a, b, clearance)`.
