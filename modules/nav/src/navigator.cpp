@@ -89,6 +89,12 @@ struct Navigator::Impl final : RoadmapEditor {
   bool need_decision = true;
   bool recovering = false;  // following the path the global planner's recover() returned
   int failed = 0;
+  // Waypoints the controller counted as reached on the step they were chosen, with the robot
+  // still where they were chosen: not offered again until the robot has moved (else a policy
+  // that prefers such a node, e.g. a roadmap node within the controller's tolerance, would
+  // choose it on every step and the robot would stand still).
+  std::vector<Point2> reached_here;
+  Point2 reached_at{};
   NavigatorStats stats;
   StepTiming timing;
 
@@ -145,6 +151,7 @@ Result<void> Navigator::Impl::reset(Pose2 start, std::vector<Point2> goal_list,
   need_decision = true;
   recovering = false;
   failed = 0;
+  reached_here.clear();
   stats = NavigatorStats{};
   timing = StepTiming{};
   state = NavigationState::driving;
@@ -331,6 +338,12 @@ bool Navigator::Impl::decide() {
     timing.extraction += us_since(t);
     t = Clock::now();
     if (auto r = planner.filter(ctx, *input); !r) fail("global planner", r.error());
+    if (!reached_here.empty() && !(pose.position() == reached_at)) reached_here.clear();
+    if (!reached_here.empty())
+      std::erase_if(input->action_indices, [&](std::int32_t a) {
+        const Point2 q = input->positions[static_cast<std::size_t>(a)];
+        return std::find(reached_here.begin(), reached_here.end(), q) != reached_here.end();
+      });
     timing.planning += us_since(t);
     stats.map_nodes += static_cast<double>(input->node_count());
     ++stats.extractions;
@@ -453,8 +466,14 @@ Result<Command> Navigator::Impl::step(const Observation& obs) {
       case ControlStatus::following:
         if (!recovering) failed = 0;
         break;
-      case ControlStatus::replan:
       case ControlStatus::arrived:
+        if (c.decided && !recovering && waypoint && !heading_for_goal) {
+          if (!(pose.position() == reached_at)) reached_here.clear();
+          reached_at = pose.position();
+          reached_here.push_back(*waypoint);
+        }
+        [[fallthrough]];
+      case ControlStatus::replan:
         if (!recovering) failed = 0;
         recovering = false;
         need_decision = true;

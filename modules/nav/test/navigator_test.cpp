@@ -196,3 +196,69 @@ TEST_CASE("a privileged policy needs the simulator's ground truth", "[nav][navig
   REQUIRE_FALSE(r);
   CHECK_THAT(r.error().message, Catch::Contains("oracle") && Catch::Contains("privileged"));
 }
+
+namespace {
+
+/// Chooses the action node nearest to the robot: with the `adjacent` extractor that is a
+/// roadmap node the controller counts as reached where the robot stands.
+struct NearestToRobot {
+  using concept_tag = frontier_policy_tag;
+  static constexpr std::uint64_t capabilities = capability::deterministic;
+  struct Params {
+    static auto fields() { return std::tuple{}; }
+  };
+  explicit NearestToRobot(const Params& = {}) {}
+  Result<std::size_t> select(const PolicyInput& in, const PolicyContext& ctx) {
+    const Point2 r = ctx.state->robot.position();
+    std::size_t best = 0;
+    for (std::size_t a = 1; a < in.action_count(); ++a)
+      if (distance(in.positions[static_cast<std::size_t>(in.action_indices[a])], r) <
+          distance(in.positions[static_cast<std::size_t>(in.action_indices[best])], r))
+        best = a;
+    return best;
+  }
+  void reset(std::uint64_t) {}
+};
+
+}  // namespace
+
+TEST_CASE("a waypoint reached the moment it is chosen is not offered again where the robot stands",
+          "[nav][navigator]") {
+  Pipeline p = pipeline("nearest_to_goal", "kinematic", {"graph_extractor.plugin=adjacent"});
+  p.frontier_policy = PluginHandle<FrontierPolicyInterface>(
+      new FrontierPolicyAdapter<NearestToRobot>(NearestToRobot{}),
+      [](void* q) { delete static_cast<FrontierPolicyInterface*>(q); }, nullptr);
+  const Scenario s = generate_dungeon(Difficulty::easy, 0).value();
+  Navigator nav(p);
+  const NavigatorParams& n = nav.params();
+  Lidar lidar(LidarParams{n.lidar_range, n.lidar_resolution_deg, n.lidar_noise});
+  const RobotParams robot{n.robot_radius, n.max_speed, n.max_turn_rate, n.control_period};
+  std::mt19937_64 noise(3);
+  REQUIRE(nav.reset(s.start, s.goals, extent_of(s.ground_truth), 3));
+  Pose2 pose = s.start;
+  std::vector<float> ranges;
+  // Before, the robot stood at its first node and chose it again on every step. Now each
+  // decision at a standing robot offers one node fewer, so the robot moves on within a few.
+  int standing = 0, longest = 0;
+  double travelled = 0.0;
+  for (int step = 0; step < 600; ++step) {
+    const Scan scan = lidar.scan(s.ground_truth, pose, {}, noise);
+    Observation obs;
+    obs.pose = pose;
+    obs.stamp = step * n.control_period;
+    obs.scan = simulated_laser_scan(scan, n.lidar_range, ranges);
+    auto cmd = nav.step(obs);
+    REQUIRE(cmd);
+    if (cmd->state != NavigationState::driving) break;
+    const Pose2 next = integrate_motion(robot, pose, cmd->twist);
+    const bool moved = !sweep_collides(s.ground_truth, pose.position(), next.position(),
+                                       n.robot_radius) &&
+                       distance(pose.position(), next.position()) > 1e-9;
+    standing = moved || !cmd->decided ? 0 : standing + 1;
+    longest = std::max(longest, standing);
+    if (moved) travelled += distance(pose.position(), next.position());
+    if (moved) pose = next;
+  }
+  CHECK(longest < 20);
+  CHECK(travelled > 5.0);
+}
