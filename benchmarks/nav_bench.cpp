@@ -124,9 +124,15 @@ struct StepBenchSetup {
   int holes;   ///< unknown squares besides the one around the goal
 };
 
+/// The map scale for about `target` roadmap nodes: 1 135 nodes on the dataset-sized map, about
+/// the area factor (scale^2) times that on larger ones. Issue 20's scaling rows: map area 1x,
+/// 4x, 9x, 16x and 100x, roadmaps of 1k to 100k nodes.
 StepBenchSetup step_setup(std::size_t target) {
   if (target <= 1000) return {1, 4};
-  return {3, 5};
+  if (target <= 5000) return {2, 4};
+  if (target <= 10000) return {3, 5};
+  if (target <= 20000) return {4, 6};
+  return {10, 12};
 }
 
 void BM_navigator_step(benchmark::State& st, const std::string& policy, bool drive) {
@@ -262,6 +268,7 @@ void BM_navigator_step(benchmark::State& st, const std::string& policy, bool dri
   st.counters["policy_nodes"] = static_cast<double>(nodes);
   st.counters["frontier_nodes"] = static_cast<double>(nav.policy_graph().action_indices.size());
   st.counters["roadmap_nodes"] = static_cast<double>(boost::num_vertices(nav.roadmap()));
+  st.counters["area_factor"] = static_cast<double>(setup.scale * setup.scale);
   if (drive) st.counters["driven_m"] = 0.05 * static_cast<double>(std::min(step, ahead.size()));
 }
 
@@ -316,6 +323,16 @@ BENCHMARK_CAPTURE(BM_navigator_drive, utility, std::string("utility"), true)
     ->Arg(1000)->Arg(10000)->Iterations(800)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_navigator_drive, random, std::string("random"), true)
     ->Arg(1000)->Arg(10000)->Iterations(800)->Unit(benchmark::kMicrosecond);
+// Issue 20's scaling: map area 4x, 16x and 100x (roadmaps of about 4.5k, 18k and 110k nodes)
+// beside the 1x and 9x rows above; the 100x set-up (a 1 280 x 960 m map) takes minutes.
+BENCHMARK_CAPTURE(BM_navigator_step, nearest_to_goal, std::string("nearest_to_goal"), false)
+    ->Arg(4000)->Arg(16000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, utility, std::string("utility"), false)
+    ->Arg(4000)->Arg(16000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_step, optimistic, std::string("optimistic"), false)
+    ->Arg(4000)->Arg(16000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_navigator_drive, nearest_to_goal, std::string("nearest_to_goal"), true)
+    ->Arg(4000)->Arg(16000)->Arg(100000)->Iterations(800)->Unit(benchmark::kMicrosecond);
 // 50 complex episodes, one thread, run once (minutes of work: filter it in on purpose).
 BENCHMARK_CAPTURE(BM_eval_throughput, waypoint, std::string("waypoint"))
     ->Arg(50)
