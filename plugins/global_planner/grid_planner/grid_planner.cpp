@@ -91,12 +91,7 @@ Result<std::optional<GlobalPlan>> GridPlanner::plan_to_goal(const PlanningContex
 Result<void> GridPlanner::filter(const PlanningContext& ctx, PolicyInput& input) {
   if (auto c = check(ctx); !c) return c;
   begin(ctx);
-  if (!blacklist_.empty())
-    std::erase_if(input.action_indices, [&](std::int32_t a) {
-      const Point2 q = input.positions[static_cast<std::size_t>(a)];
-      return std::any_of(blacklist_.begin(), blacklist_.end(),
-                         [&](Point2 b) { return distance(b, q) < p_.blacklist_radius; });
-    });
+  erase_actions_near(input, blacklist_, p_.blacklist_radius);
   return ok();
 }
 

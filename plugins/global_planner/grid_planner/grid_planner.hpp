@@ -22,6 +22,7 @@
 #include <tuple>
 #include <vector>
 
+#include "common/recovery.hpp"
 #include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/params.hpp"
 
@@ -38,13 +39,8 @@ class GridPlanner {
     double retreat_length = 2.0;
 
     static auto fields() {
-      return std::tuple{
-          param("blacklist_radius", &Params::blacklist_radius,
-                "radius around an unreachable or stuck waypoint that is not offered again (m)")
-              .in(0.0, 20.0),
-          param("retreat_length", &Params::retreat_length,
-                "metres of its own trajectory the robot retraces when stuck (0: no retreat)")
-              .in(0.0, 100.0)};
+      return std::tuple{blacklist_radius_param(&Params::blacklist_radius),
+                        retreat_length_param(&Params::retreat_length)};
     }
   };
 

@@ -131,13 +131,7 @@ Result<void> RoadmapLazyAstar::filter(const PlanningContext& ctx, PolicyInput& i
   begin(ctx);
   // Waypoints the controller got stuck on (or that could not be planned to) are not offered
   // again.
-  if (!blacklist_.empty()) {
-    std::erase_if(input.action_indices, [&](std::int32_t a) {
-      const Point2 q = input.positions[static_cast<std::size_t>(a)];
-      return std::any_of(blacklist_.begin(), blacklist_.end(),
-                         [&](Point2 b) { return distance(b, q) < p_.blacklist_radius; });
-    });
-  }
+  erase_actions_near(input, blacklist_, p_.blacklist_radius);
   // Nodes outside the robot's part of the roadmap cannot be planned to (a node whose edges all
   // failed): they are not offered rather than tried and blacklisted, since the blacklist radius
   // would also take reachable nodes next to them.

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/recovery.hpp"
 #include "pegnav/core/global_planner.hpp"
 #include "pegnav/core/params.hpp"
 #include "pegnav/roadmap/planning.hpp"
@@ -47,15 +48,11 @@ class RoadmapLazyAstar {
 
     static auto fields() {
       return std::tuple{
-          param("blacklist_radius", &Params::blacklist_radius,
-                "radius around a stuck waypoint that is not offered again (m)")
-              .in(0.0, 20.0),
+          blacklist_radius_param(&Params::blacklist_radius),
           param("goal_rule_delay", &Params::goal_rule_delay,
                 "decisions the policy leads after the robot got stuck heading for the goal")
               .in(0, 1000),
-          param("retreat_length", &Params::retreat_length,
-                "metres of its own trajectory the robot retraces when stuck (0: no retreat)")
-              .in(0.0, 100.0),
+          retreat_length_param(&Params::retreat_length),
           param("lazy_attempts", &Params::lazy_attempts,
                 "A* searches per plan while found paths lose blocked edges")
               .in(1, 1000)};
