@@ -34,7 +34,7 @@ if(PEGNAV_BUILD_TESTS)
 endif()
 
 # Modules, in dependency order (see README: module graph).
-foreach(_m core world geodesic sim mapgen roadmap viz config plugin nav report mpi train cli)
+foreach(_m core world geodesic subgoal sim mapgen roadmap viz config plugin nav report mpi train cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/${_m}/CMakeLists.txt)
     add_subdirectory(modules/${_m})
   endif()
