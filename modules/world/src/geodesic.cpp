@@ -342,9 +342,11 @@ class Search {
         }
     constexpr std::uint8_t settled = 5;
     for (long k = lowest; k <= highest; ++k) {
-      auto& current = buckets[static_cast<std::size_t>(k)];
-      for (std::size_t j = 0; j < current.size(); ++j) {  // labels in [k, k + 1) are final
-        const std::uint32_t v = current[j];
+      // By index: a push may grow `buckets` (never bucket k itself: every move costs a cell or
+      // more), which moves its elements.
+      const auto bk = static_cast<std::size_t>(k);
+      for (std::size_t j = 0; j < buckets[bk].size(); ++j) {  // labels in [k, k + 1) are final
+        const std::uint32_t v = buckets[bk][j];
         const float d = dist_[v];
         if (state_[v] == settled || static_cast<long>(d) != k) continue;  // stale copy
         state_[v] = settled;
@@ -360,7 +362,7 @@ class Search {
           }
         }
       }
-      current.clear();
+      buckets[bk].clear();
     }
     for (std::size_t i = first; i < changed.size(); ++i) state_[changed[i]] = 0;
   }
