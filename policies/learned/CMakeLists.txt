@@ -4,9 +4,11 @@ if(NOT PEGNAV_WITH_TORCH)
   return()
 endif()
 
-add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp)
+add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp
+                                  src/subgoal_net.cpp)
 target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic torch PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic pegnav::subgoal torch
+                                     PRIVATE ${CMAKE_DL_LIBS})
 pegnav_warnings(pegnav_learned)
 
 # Two halves (plugin/backend.hpp): the registered plugin (plugin_registered.cpp) has no
@@ -41,4 +43,5 @@ endif()
 
 pegnav_add_tests(learned_tests
   SOURCES test/network_test.cpp test/learned_policy_test.cpp test/planner_inputs_test.cpp
+          test/subgoal_net_test.cpp
   DEPS pegnav_learned pegnav_policy_optimistic)

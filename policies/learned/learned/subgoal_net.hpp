@@ -1,0 +1,60 @@
+#pragma once
+/// The predictor of learned subgoal planning (issue 19, docs/subgoal.md): the graph trunk of the
+/// learned policy over the whole policy graph (non-local context), then a per-node head with
+/// three outputs — the logit of P_S (the goal is reached through this frontier), and
+/// log(1 + R_S / s) and log(1 + R_E / s) with s = `cost_scale` metres (the cost beyond it if
+/// so, the cost of exploring it and coming back if not). Read on the action nodes only.
+/// Trained by supervision on `subgoal::label_frontiers` (`subgoal_loss`).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "learned/network.hpp"
+#include "pegnav/subgoal/labels.hpp"
+#include "pegnav/subgoal/search.hpp"
+
+namespace pegnav::learned {
+
+/// Metres per unit of the cost outputs' log(1 + R / s).
+inline constexpr double subgoal_cost_scale = 100.0;
+
+struct SubgoalNetImpl : torch::nn::Module {
+  explicit SubgoalNetImpl(const NetworkConfig& config);
+  /// [B, N, 3]: logit P_S, log(1 + R_S / s), log(1 + R_E / s) per node (0 off the action nodes).
+  torch::Tensor forward(const GraphBatch& batch);
+  NetworkConfig config;
+  GraphTrunk trunk{nullptr};
+  torch::nn::Linear hidden{nullptr}, out{nullptr};
+};
+TORCH_MODULE(SubgoalNet);
+
+/// The estimates of `input`'s action nodes, in `action_indices` order (one forward pass, no
+/// gradient). Costs in metres, p in [0, 1].
+std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input);
+
+/// The labels of a batch as tensors [B, N] (0 off the action nodes): `reaches` (0 / 1), and
+/// the two targets log(1 + R / s) (0 where the label does not apply).
+struct SubgoalTargets {
+  torch::Tensor reaches, success, explore;
+};
+/// `labels[b][i]` is the label of action i of graph b (`action_indices` order). Throws
+/// std::invalid_argument when a graph's label count differs from its action count.
+SubgoalTargets subgoal_targets(const GraphBatch& batch,
+                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels);
+
+/// Mean over the action nodes of: binary cross-entropy of P_S, plus the absolute error of the
+/// R_S output where the frontier reaches the goal and of the R_E output where it does not.
+torch::Tensor subgoal_loss(const torch::Tensor& output, const GraphBatch& batch,
+                           const SubgoalTargets& targets);
+
+/// Weights files: the network config record, the format tag `pegnav-subgoal-v1` and the
+/// network's tensors; the same refusals as the actor's (missing, corrupt, another format,
+/// a tensor of another shape, NaN).
+inline constexpr const char* subgoal_format = "pegnav-subgoal-v1";
+Result<void> save_subgoal_net(const SubgoalNet& net, const std::string& file);
+Result<SubgoalNet> load_subgoal_net(const std::string& file);
+
+}  // namespace pegnav::learned

@@ -1,0 +1,121 @@
+#include "learned/subgoal_net.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pegnav::learned {
+
+SubgoalNetImpl::SubgoalNetImpl(const NetworkConfig& c)
+    : config(c),
+      trunk(register_module("trunk", GraphTrunk(c))),
+      hidden(register_module("hidden", torch::nn::Linear(c.embedding, c.embedding))),
+      out(register_module("out", torch::nn::Linear(c.embedding, 3))) {}
+
+torch::Tensor SubgoalNetImpl::forward(const GraphBatch& batch) {
+  const auto y = out(torch::relu(hidden(trunk(batch))));  // [B, N, 3]
+  return y.masked_fill(batch.action_mask.logical_not().unsqueeze(-1), 0.0);
+}
+
+std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input) {
+  c10::InferenceMode guard;
+  const PolicyInput* graphs[] = {&input};
+  const auto y = net->forward(make_batch(graphs, net->config))[0];  // [N, 3]
+  const auto acc = y.accessor<float, 2>();
+  std::vector<subgoal::FrontierEstimate> out;
+  out.reserve(input.action_indices.size());
+  auto cost = [](float v) { return std::max(0.0, subgoal_cost_scale * std::expm1(double(v))); };
+  for (const auto a : input.action_indices)
+    out.push_back({1.0 / (1.0 + std::exp(-double(acc[a][0]))), cost(acc[a][1]), cost(acc[a][2])});
+  return out;
+}
+
+SubgoalTargets subgoal_targets(const GraphBatch& batch,
+                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels) {
+  const auto B = batch.x.size(0), N = batch.x.size(1);
+  if (static_cast<std::int64_t>(labels.size()) != B)
+    throw std::invalid_argument("subgoal targets: " + std::to_string(labels.size()) +
+                                " label lists for " + std::to_string(B) + " graphs");
+  SubgoalTargets t{torch::zeros({B, N}), torch::zeros({B, N}), torch::zeros({B, N})};
+  auto r = t.reaches.accessor<float, 2>(), s = t.success.accessor<float, 2>(),
+       e = t.explore.accessor<float, 2>();
+  for (std::int64_t b = 0; b < B; ++b) {
+    const auto& nodes = batch.action_nodes[static_cast<std::size_t>(b)];
+    const auto& l = labels[static_cast<std::size_t>(b)];
+    if (l.size() != nodes.size())
+      throw std::invalid_argument("subgoal targets: graph " + std::to_string(b) + " has " +
+                                  std::to_string(nodes.size()) + " actions and " +
+                                  std::to_string(l.size()) + " labels");
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const auto a = nodes[i];
+      if (l[i].reaches_goal) {
+        r[b][a] = 1.0f;
+        s[b][a] = static_cast<float>(std::log1p(l[i].success_cost / subgoal_cost_scale));
+      } else {
+        e[b][a] = static_cast<float>(std::log1p(l[i].explore_cost / subgoal_cost_scale));
+      }
+    }
+  }
+  return t;
+}
+
+torch::Tensor subgoal_loss(const torch::Tensor& y, const GraphBatch& batch,
+                           const SubgoalTargets& t) {
+  const auto mask = batch.action_mask.to(torch::kFloat32);
+  const auto count = mask.sum().clamp_min(1.0);
+  const auto p = y.select(-1, 0), rs = y.select(-1, 1), re = y.select(-1, 2);
+  const auto bce = torch::binary_cross_entropy_with_logits(
+      p, t.reaches, {}, {}, at::Reduction::None);
+  const auto ls = (rs - t.success).abs() * t.reaches;
+  const auto le = (re - t.explore).abs() * (1.0 - t.reaches);
+  return ((bce + ls + le) * mask).sum() / count;
+}
+
+namespace {
+constexpr const char* subgoal_key = "subgoal_format";
+}
+
+Result<void> save_subgoal_net(const SubgoalNet& net, const std::string& file) {
+  try {
+    torch::serialize::OutputArchive archive;
+    write_config(archive, net->config);
+    archive.write(subgoal_key, c10::IValue(std::string(subgoal_format)));
+    write_module(archive, "subgoal", *net);
+    archive.save_to(file);
+    return ok();
+  } catch (const std::exception& e) {
+    return make_error(Errc::io, file + ": cannot write the predictor: " + e.what());
+  }
+}
+
+Result<SubgoalNet> load_subgoal_net(const std::string& file) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(file);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return make_error(Errc::invalid_input,
+                      file + ": cannot read the predictor file (missing, truncated or not a "
+                             "torch archive): " + what.substr(0, what.find('\n')));
+  }
+  try {
+    c10::IValue tag;
+    if (!archive.try_read(subgoal_key, tag) || !tag.isString() ||
+        tag.toStringRef() != subgoal_format)
+      return make_error(Errc::invalid_input,
+                        file + ": not a subgoal predictor file (format tag '" +
+                            std::string(subgoal_format) + "' missing; a policy's weights file?)");
+    auto config = read_config(archive, file);
+    if (!config) return std::move(config).error();
+    SubgoalNet net(*config);
+    if (auto r = read_module(archive, "subgoal", *net, file); !r) return std::move(r).error();
+    net->eval();
+    return net;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    return make_error(Errc::invalid_input,
+                      file + ": corrupt predictor file: " + what.substr(0, what.find('\n')));
+  }
+}
+
+}  // namespace pegnav::learned

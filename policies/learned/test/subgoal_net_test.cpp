@@ -1,0 +1,113 @@
+// The subgoal predictor: outputs on the action nodes only, estimates in range, the loss on hand
+// values, one gradient step towards the labels, weights files and their refusals.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "learned/subgoal_net.hpp"
+#include "random_graphs.hpp"
+
+// After the torch headers: glog (through LibTorch) defines a CHECK of its own.
+#include <catch2/catch.hpp>
+
+using namespace pegnav;
+using namespace pegnav::learned;
+namespace fs = std::filesystem;
+
+namespace {
+
+NetworkConfig small() {
+  NetworkConfig c;
+  c.embedding = 16;
+  c.heads = 2;
+  c.gat_layers = 1;
+  c.encoder_layers = 1;
+  c.frontier_layers = 1;
+  c.hops = 3;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the subgoal predictor estimates every action node and learns its labels",
+          "[learned][subgoal]") {
+  torch::manual_seed(3);
+  SubgoalNet net(small());
+  const PolicyInput a = test::random_graph(6, 3, 21), b = test::random_graph(9, 2, 22);
+  const PolicyInput* graphs[] = {&a, &b};
+  const auto batch = make_batch(graphs, net->config);
+  const auto y = net->forward(batch);
+  REQUIRE(y.sizes() == torch::IntArrayRef({2, 11, 3}));
+  CHECK(y[0][0].abs().sum().item<float>() == 0.0f);  // the robot node: no estimate
+  const auto e = subgoal_estimates(net, a);
+  REQUIRE(e.size() == 3);
+  for (const auto& x : e) {
+    CHECK(x.p_success > 0.0);
+    CHECK(x.p_success < 1.0);
+    CHECK(x.success_cost >= 0.0);
+    CHECK(x.explore_cost >= 0.0);
+  }
+  // Labels: graph a's first action reaches the goal at 50 m, the others cost 30 and 0 m to
+  // explore; graph b's two reach it.
+  using L = subgoal::FrontierLabel;
+  const std::vector<std::vector<L>> labels{{{true, 50.0, 0.0}, {false, 0.0, 30.0}, {false, 0.0, 0.0}},
+                                           {{true, 10.0, 0.0}, {true, 200.0, 0.0}}};
+  const auto t = subgoal_targets(batch, labels);
+  CHECK(t.reaches[0][6].item<float>() == 1.0f);
+  CHECK(t.success[0][6].item<float>() == Approx(std::log1p(0.5)));
+  CHECK(t.explore[0][7].item<float>() == Approx(std::log1p(0.3)));
+  CHECK(t.success[0][7].item<float>() == 0.0f);
+  // The loss by hand on a zero output: BCE(0) = log 2 on each of the 5 actions, plus the
+  // targets' absolute values where they apply.
+  const auto zero = torch::zeros({2, 11, 3});
+  const double by_hand = (5 * std::log(2.0) + std::log1p(0.5) + std::log1p(0.3) +
+                          std::log1p(0.1) + std::log1p(2.0)) / 5.0;
+  CHECK(subgoal_loss(zero, batch, t).item<float>() == Approx(by_hand).epsilon(1e-5));
+  // Training on the labels lowers the loss and moves P_S the right way.
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(0.01));
+  const double before = subgoal_loss(net->forward(batch), batch, t).item<double>();
+  for (int k = 0; k < 200; ++k) {
+    opt.zero_grad();
+    subgoal_loss(net->forward(batch), batch, t).backward();
+    opt.step();
+  }
+  const double after = subgoal_loss(net->forward(batch), batch, t).item<double>();
+  CHECK(after < 0.5 * before);
+  net->eval();
+  const auto trained = subgoal_estimates(net, a);
+  CHECK(trained[0].p_success > 0.8);
+  CHECK(trained[1].p_success < 0.2);
+  CHECK(trained[0].success_cost == Approx(50.0).margin(15.0));
+  CHECK(trained[1].explore_cost == Approx(30.0).margin(10.0));
+  // A label list of the wrong length is refused by name.
+  CHECK_THROWS_WITH(subgoal_targets(batch, {labels[0], {labels[1][0]}}),
+                    Catch::Contains("graph 1 has 2 actions and 1 labels"));
+}
+
+TEST_CASE("subgoal predictor files round-trip and refuse what they are not",
+          "[learned][subgoal][weights]") {
+  const auto dir = fs::temp_directory_path() / ("pegnav_subgoal_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  torch::manual_seed(4);
+  SubgoalNet net(small());
+  net->eval();
+  REQUIRE(save_subgoal_net(net, (dir / "p.pt").string()).ok());
+  auto back = load_subgoal_net((dir / "p.pt").string());
+  REQUIRE(back.ok());
+  const PolicyInput a = test::random_graph(5, 2, 9);
+  const auto x = subgoal_estimates(net, a), y = subgoal_estimates(*back, a);
+  for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i].p_success == y[i].p_success);
+  // An actor's weights file is not a predictor.
+  Actor actor(small());
+  REQUIRE(save_actor(actor, (dir / "actor.pt").string()).ok());
+  auto wrong = load_subgoal_net((dir / "actor.pt").string());
+  REQUIRE_FALSE(wrong.ok());
+  CHECK_THAT(wrong.error().message, Catch::Contains("not a subgoal predictor file"));
+  { std::ofstream(dir / "junk.pt") << "junk"; }
+  auto junk = load_subgoal_net((dir / "junk.pt").string());
+  REQUIRE_FALSE(junk.ok());
+  CHECK_THAT(junk.error().message, Catch::Contains("junk.pt"));
+  CHECK_FALSE(load_subgoal_net((dir / "missing.pt").string()).ok());
+  fs::remove_all(dir);
+}
