@@ -108,19 +108,18 @@ struct NetworkConfig {
                         "must be 0 (they are " +
                             std::to_string(gat_layers) + " and " + std::to_string(encoder_layers) +
                             ")");
-    if (graph_pooling == 1 &&
-        (gat_layers != 0 || encoder_layers != 0 || frontier_layers != 0 || pointnet != 0))
+    if ((graph_pooling == 1 || cnn_lstm == 1) &&
+        (gat_layers != 0 || encoder_layers != 0 || frontier_layers != 0 || pointnet != 0 ||
+         graph_pooling + cnn_lstm > 1))
       return make_error(Errc::invalid_input,
-                        "graph_pooling 1 replaces the graph attention: gat_layers, "
-                        "encoder_layers, frontier_layers and pointnet must be 0 (they are " +
+                        std::string(graph_pooling ? "graph_pooling" : "cnn_lstm") +
+                            " 1 replaces the graph network: gat_layers, encoder_layers, "
+                            "frontier_layers and pointnet must be 0, and only one of "
+                            "graph_pooling and cnn_lstm 1 (they are " +
                             std::to_string(gat_layers) + ", " + std::to_string(encoder_layers) +
-                            ", " + std::to_string(frontier_layers) + " and " +
-                            std::to_string(pointnet) + ")");
-    if (cnn_lstm == 1 && (gat_layers != 0 || encoder_layers != 0 || frontier_layers != 0 ||
-                          pointnet != 0 || graph_pooling != 0))
-      return make_error(Errc::invalid_input,
-                        "cnn_lstm 1 replaces the graph network: gat_layers, encoder_layers, "
-                        "frontier_layers, pointnet and graph_pooling must be 0");
+                            ", " + std::to_string(frontier_layers) + ", " +
+                            std::to_string(pointnet) + ", " + std::to_string(graph_pooling) +
+                            " and " + std::to_string(cnn_lstm) + ")");
     if (map_cells % 4 != 0)
       return make_error(Errc::invalid_input,
                         "map_cells (" + std::to_string(map_cells) + ") must be a multiple of 4");

@@ -155,6 +155,10 @@ void write_module(torch::serialize::OutputArchive& archive, const std::string& p
 Result<void> read_module(torch::serialize::InputArchive& archive, const std::string& prefix,
                          torch::nn::Module& module, const std::string& file);
 void write_config(torch::serialize::OutputArchive& archive, const NetworkConfig& config);
+/// Opens `file` into `archive`; refuses a missing, truncated or non-torch file, naming it as
+/// `kind` ("weights file", ...).
+Result<void> load_archive(torch::serialize::InputArchive& archive, const std::string& file,
+                          const std::string& kind);
 Result<NetworkConfig> read_config(torch::serialize::InputArchive& archive,
                                   const std::string& file);
 

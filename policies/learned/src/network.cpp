@@ -474,17 +474,23 @@ Result<void> save_actor(const Actor& actor, const std::string& file) {
   }
 }
 
-Result<Actor> load_actor(const std::string& file) {
-  torch::serialize::InputArchive archive;
+Result<void> load_archive(torch::serialize::InputArchive& archive, const std::string& file,
+                          const std::string& kind) {
   try {
     archive.load_from(file);
+    return ok();
   } catch (const std::exception& e) {
     std::string what = e.what();
-    what = what.substr(0, what.find('\n'));
     return make_error(Errc::invalid_input,
-                      file + ": cannot read the weights file (missing, truncated or not a torch "
-                             "archive): " + what);
+                      file + ": cannot read the " + kind +
+                          " (missing, truncated or not a torch archive): " +
+                          what.substr(0, what.find('\n')));
   }
+}
+
+Result<Actor> load_actor(const std::string& file) {
+  torch::serialize::InputArchive archive;
+  if (auto r = load_archive(archive, file, "weights file"); !r) return std::move(r).error();
   try {
     auto config = read_config(archive, file);
     if (!config) return std::move(config).error();

@@ -90,14 +90,7 @@ Result<void> save_subgoal_net(const SubgoalNet& net, const std::string& file) {
 
 Result<SubgoalNet> load_subgoal_net(const std::string& file) {
   torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(file);
-  } catch (const std::exception& e) {
-    std::string what = e.what();
-    return make_error(Errc::invalid_input,
-                      file + ": cannot read the predictor file (missing, truncated or not a "
-                             "torch archive): " + what.substr(0, what.find('\n')));
-  }
+  if (auto r = load_archive(archive, file, "predictor file"); !r) return std::move(r).error();
   try {
     c10::IValue tag;
     if (!archive.try_read(subgoal_key, tag) || !tag.isString() ||

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "random_graphs.hpp"
+#include "small_network.hpp"
 #include "learned/network.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.
@@ -15,27 +15,8 @@ using namespace pegnav;
 using namespace pegnav::learned;
 namespace fs = std::filesystem;
 
-namespace {
-
-NetworkConfig small_config() {
-  NetworkConfig c;
-  c.embedding = 16;
-  c.heads = 2;
-  c.gat_layers = 1;
-  c.encoder_layers = 1;
-  c.frontier_layers = 1;
-  c.hops = 3;
-  return c;
-}
-
-fs::path temp_dir(const std::string& name) {
-  auto d = fs::temp_directory_path() /
-           ("pegnav_learned_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
-}  // namespace
+using test::small_config;
+using test::temp_dir;
 
 TEST_CASE("make_batch pads graphs and builds k-hop masks", "[learned][network]") {
   const PolicyInput a = test::random_graph(4, 2, 1), b = test::random_graph(7, 3, 2);

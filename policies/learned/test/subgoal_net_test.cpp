@@ -3,10 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "learned/subgoal_net.hpp"
 #include "random_graphs.hpp"
+#include "small_network.hpp"
 
 // After the torch headers: glog (through LibTorch) defines a CHECK of its own.
 #include <catch2/catch.hpp>
@@ -15,25 +15,12 @@ using namespace pegnav;
 using namespace pegnav::learned;
 namespace fs = std::filesystem;
 
-namespace {
-
-NetworkConfig small() {
-  NetworkConfig c;
-  c.embedding = 16;
-  c.heads = 2;
-  c.gat_layers = 1;
-  c.encoder_layers = 1;
-  c.frontier_layers = 1;
-  c.hops = 3;
-  return c;
-}
-
-}  // namespace
+using test::small_config;
 
 TEST_CASE("the subgoal predictor estimates every action node and learns its labels",
           "[learned][subgoal]") {
   torch::manual_seed(3);
-  SubgoalNet net(small());
+  SubgoalNet net(small_config());
   const PolicyInput a = test::random_graph(6, 3, 21), b = test::random_graph(9, 2, 22);
   const PolicyInput* graphs[] = {&a, &b};
   const auto batch = make_batch(graphs, net->config);
@@ -87,10 +74,9 @@ TEST_CASE("the subgoal predictor estimates every action node and learns its labe
 
 TEST_CASE("subgoal predictor files round-trip and refuse what they are not",
           "[learned][subgoal][weights]") {
-  const auto dir = fs::temp_directory_path() / ("pegnav_subgoal_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const auto dir = test::temp_dir("subgoal");
   torch::manual_seed(4);
-  SubgoalNet net(small());
+  SubgoalNet net(small_config());
   net->eval();
   REQUIRE(save_subgoal_net(net, (dir / "p.pt").string()).ok());
   auto back = load_subgoal_net((dir / "p.pt").string());
@@ -99,7 +85,7 @@ TEST_CASE("subgoal predictor files round-trip and refuse what they are not",
   const auto x = subgoal_estimates(net, a), y = subgoal_estimates(*back, a);
   for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i].p_success == y[i].p_success);
   // An actor's weights file is not a predictor.
-  Actor actor(small());
+  Actor actor(small_config());
   REQUIRE(save_actor(actor, (dir / "actor.pt").string()).ok());
   auto wrong = load_subgoal_net((dir / "actor.pt").string());
   REQUIRE_FALSE(wrong.ok());
