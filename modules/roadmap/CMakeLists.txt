@@ -9,7 +9,7 @@ pegnav_add_tests(roadmap_tests
   SOURCES test/geometry_test.cpp test/frontiers_test.cpp test/planning_test.cpp
           test/lazy_edges_test.cpp
           test/roadmap_builder_test.cpp test/extractors_test.cpp
-  DEPS pegnav::roadmap)
+  DEPS pegnav::roadmap pegnav::geodesic)
 if(TARGET roadmap_tests)
   target_include_directories(roadmap_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/graph_extractor)
 endif()

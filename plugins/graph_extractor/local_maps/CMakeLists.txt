@@ -1,4 +1,4 @@
 add_library(pegnav_graph_extractor_local_maps INTERFACE)
 target_include_directories(pegnav_graph_extractor_local_maps INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(pegnav_graph_extractor_local_maps INTERFACE pegnav::roadmap)
+target_link_libraries(pegnav_graph_extractor_local_maps INTERFACE pegnav::roadmap pegnav::geodesic)
 pegnav_add_plugin(SOURCES plugin.cpp DEPS pegnav_graph_extractor_local_maps)

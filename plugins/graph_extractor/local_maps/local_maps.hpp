@@ -29,12 +29,11 @@
 #include <array>
 #include <cmath>
 #include <deque>
-#include <limits>
 #include <vector>
 
 #include "pegnav/core/graph_extractor.hpp"
 #include "pegnav/core/params.hpp"
-#include "pegnav/roadmap/planning.hpp"
+#include "pegnav/geodesic/geodesic_cost.hpp"
 #include "pegnav/roadmap/policy_graph.hpp"
 
 namespace pegnav::extractors {
@@ -126,10 +125,7 @@ class LocalMaps {
   /// Frontier vertex of each weight slot (`no_vertex`: no frontier reachable).
   std::array<RoadmapVertex, weight_count> targets(const NavState& s) const {
     const Roadmap& g = *s.roadmap;
-    std::vector<double> travel(boost::num_vertices(g), std::numeric_limits<double>::infinity());
-    for (const auto& [v, d] :
-         within_distance(g, s.robot_vertex, std::numeric_limits<double>::infinity()))
-      travel[v] = d;
+    const std::vector<double> travel = roadmap_distances(g, s.robot_vertex);
     std::array<RoadmapVertex, weight_count> best;
     best.fill(no_vertex);
     std::array<double, weight_count> score{};
