@@ -339,11 +339,7 @@ bool Navigator::Impl::decide() {
     t = Clock::now();
     if (auto r = planner.filter(ctx, *input); !r) fail("global planner", r.error());
     if (!reached_here.empty() && !(pose.position() == reached_at)) reached_here.clear();
-    if (!reached_here.empty())
-      std::erase_if(input->action_indices, [&](std::int32_t a) {
-        const Point2 q = input->positions[static_cast<std::size_t>(a)];
-        return std::find(reached_here.begin(), reached_here.end(), q) != reached_here.end();
-      });
+    erase_actions_near(*input, reached_here, 1e-9);  // the very nodes
     timing.planning += us_since(t);
     stats.map_nodes += static_cast<double>(input->node_count());
     ++stats.extractions;

@@ -1,15 +1,9 @@
 #pragma once
 /// What both global planners do about waypoints the robot could not reach or got stuck on: the
-/// parameters of the blacklist and of the retreat, and the filter that takes blacklisted
-/// waypoints out of the actions.
-
-#include <algorithm>
-#include <cstdint>
-#include <span>
+/// parameters of the blacklist and of the retreat (the filter that takes blacklisted waypoints
+/// out of the actions is `erase_actions_near`, pegnav/core/policy_input.hpp).
 
 #include "pegnav/core/params.hpp"
-#include "pegnav/core/policy_input.hpp"
-#include "pegnav/core/types.hpp"
 
 namespace pegnav::planning {
 
@@ -25,16 +19,6 @@ auto retreat_length_param(double P::*field) {
   return param("retreat_length", field,
                "metres of its own trajectory the robot retraces when stuck (0: no retreat)")
       .in(0.0, 100.0);
-}
-
-/// Removes the actions whose node lies closer than `radius` to one of `points`.
-inline void erase_actions_near(PolicyInput& input, std::span<const Point2> points, double radius) {
-  if (points.empty()) return;
-  std::erase_if(input.action_indices, [&](std::int32_t a) {
-    const Point2 q = input.positions[static_cast<std::size_t>(a)];
-    return std::any_of(points.begin(), points.end(),
-                       [&](Point2 b) { return distance(b, q) < radius; });
-  });
 }
 
 }  // namespace pegnav::planning

@@ -2,9 +2,11 @@
 /// The policy input every graph extractor produces and every frontier policy consumes:
 /// a small graph with per-node features, the robot node and the candidate action nodes.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,17 @@ struct PolicyInput {
 /// Checks the structural invariants every extractor must uphold; the conformance suite and
 /// the navigator call it. Returns a message naming the first violation.
 Result<void> validate(const PolicyInput& input);
+
+/// Removes the actions whose node lies closer than `radius` to one of `points` (the global
+/// planners' blacklist; the navigator's waypoints reached where the robot stands).
+inline void erase_actions_near(PolicyInput& input, std::span<const Point2> points, double radius) {
+  if (points.empty()) return;
+  std::erase_if(input.action_indices, [&](std::int32_t a) {
+    const Point2 q = input.positions[static_cast<std::size_t>(a)];
+    return std::any_of(points.begin(), points.end(),
+                       [&](Point2 b) { return distance(b, q) < radius; });
+  });
+}
 
 /// Dense symmetric adjacency (with self loops when `self_loops`), handy for attention masks.
 Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> dense_adjacency(
