@@ -66,7 +66,7 @@ expect 2 "type.yaml:3: navigator.motion_controller.step: expected number, got 'f
 expect 2 "unknown frontier_policy plugin 'oracle_typo'; available: " -- config --config "$tmp/unknown_plugin.yaml"
 expect 2 "nearest_to_goal, optimistic, oracle, random, utility" -- config --config "$tmp/unknown_plugin.yaml"
 expect 2 "; searched: $(cd "$(dirname "$pegnav")/.." && pwd)/lib/pegnav/plugins" -- config --config "$tmp/unknown_plugin.yaml"
-plugin_dir="$(dirname "$pegnav")/../lib/pegnav/plugins"
+plugin_dir="$(cd "$(dirname "$pegnav")/../lib/pegnav/plugins" && pwd)"
 expect 0 "plugin: $plugin_dir/pegnav_random.so" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin="$plugin_dir/pegnav_random.so"
 expect 2 "pegnav_test_room.so is a map_source plugin ('test_room'), not a frontier_policy" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin="$plugin_dir/pegnav_test_room.so"
 expect 2 "nothing.so: cannot be loaded" -- config --config "$tmp/base.yaml" --set frontier_policy.plugin=nothing.so

@@ -245,13 +245,17 @@ Result<void> apply_override(Node& root, const std::string& text) {
 }
 
 /// A `plugin:` value that names a shared object (a '/' or a `.so` ending, as the registry reads
-/// it) is relative to the file that wrote it, like `extends:`; from `--set` it stays relative to
-/// the current directory.
+/// it) is relative to the file that wrote it, like `extends:`; from `--set`, to the current
+/// directory. Either way it is made absolute here, so that the printed config (`to_yaml`) names
+/// the same file wherever it is read from (found by tests/fuzz/fuzz_navigator_config).
 std::string plugin_value(const Node& v) {
   const std::string_view text = v.text;
   const bool names_file = text.find('/') != std::string_view::npos || text.ends_with(".so");
-  if (!names_file || v.file.empty() || std::filesystem::path(v.text).is_absolute()) return v.text;
-  return (std::filesystem::path(v.file).parent_path() / v.text).lexically_normal().string();
+  if (!names_file || std::filesystem::path(v.text).is_absolute()) return v.text;
+  const fs::path base = v.file.empty() ? fs::path{} : fs::path(v.file).parent_path();
+  std::error_code ec;
+  const fs::path full = fs::absolute(base / v.text, ec);
+  return (ec ? base / v.text : full).lexically_normal().string();
 }
 
 Result<ParamBlock> to_block(const Node& n, const std::string& path, bool plugin_block) {

@@ -175,8 +175,17 @@ TEST_CASE("a plugin named by a .so path is relative to the file that names it", 
   CHECK(cfg->frontier_policy.plugin == (dir.path() / "plugins/pegnav_mine.so").string());
   CHECK(cfg->graph_extractor.plugin == "/opt/x/pegnav_abs.so");
   CHECK(cfg->motion_controller.plugin == (dir.path() / "sub/pegnav_here.so").string());
-  // --set values stay relative to the current directory; plain names are names.
-  CHECK(cfg->map_source.plugin == "./cli/pegnav_cli.so");
+  // --set values are relative to the current directory; plain names are names.
+  CHECK(cfg->map_source.plugin == (fs::current_path() / "cli/pegnav_cli.so").string());
+  // A relative path from --set printed by to_yaml reads back as the same file from the config's
+  // own folder (tests/fuzz/fuzz_navigator_config found it printing a path that did not).
+  const auto file = dir.write("sub/set.yaml", "navigator: {}\n");
+  auto set = load_navigator_config(file, {"frontier_policy.plugin=randZr:\nnt/om"});
+  REQUIRE(set);
+  CHECK(set->frontier_policy.plugin == (fs::current_path() / "randZr:\nnt/om").string());
+  auto again = parse_navigator_config(to_yaml(*set), file.string());
+  REQUIRE(again);
+  CHECK(to_yaml(*again) == to_yaml(*set));
   auto named = load_navigator_config(dir.path() / "base.yaml");
   REQUIRE(named);
   CHECK(named->frontier_policy.plugin == "utility");
