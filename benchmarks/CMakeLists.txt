@@ -21,7 +21,8 @@ if(PEGNAV_WITH_TORCH)
 endif()
 if(TARGET pegnav_learned_bench)
   target_compile_definitions(pegnav_learned_bench PRIVATE
-    PEGNAV_SHIPPED_MODEL="${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt")
+    PEGNAV_SHIPPED_MODEL="${PROJECT_BINARY_DIR}/lib/pegnav/models/learned.pt"
+    PEGNAV_SHIPPED_SUBGOAL_MODEL="${PROJECT_BINARY_DIR}/lib/pegnav/models/learned_subgoal.pt")
 endif()
 # c_api_bench.cpp: the C API against Navigator::step.
 target_link_libraries(pegnav_bench PRIVATE pegnav::c)

@@ -5,9 +5,10 @@ if(NOT PEGNAV_WITH_TORCH)
 endif()
 
 pegnav_add_module(train
-  SOURCES src/replay.cpp src/sac.cpp src/rollouts.cpp src/mpi_training.cpp src/trainer.cpp
+  SOURCES src/replay.cpp src/sac.cpp src/rollouts.cpp src/mpi_training.cpp src/setup.cpp
+          src/subgoal_training.cpp src/trainer.cpp
   PUBLIC_DEPS pegnav::nav pegnav_learned
-  PRIVATE_DEPS pegnav::viz pegnav::config fmt::fmt
+  PRIVATE_DEPS pegnav::viz pegnav::config pegnav_policy_optimistic fmt::fmt
   INTERNAL)
 # `pegnav train --mpi` (src/mpi_training.cpp) when this build has MPI.
 if(TARGET pegnav_mpi)
@@ -22,6 +23,7 @@ install(TARGETS pegnav-train RUNTIME DESTINATION bin)
 
 pegnav_add_tests(train_tests
   SOURCES test/replay_test.cpp test/sac_test.cpp test/trainer_test.cpp
+          test/subgoal_training_test.cpp
   DEPS pegnav::train pegnav::mapgen)
 if(TARGET train_tests)
   target_compile_definitions(train_tests PRIVATE PEGNAV_PLUGIN_DIR="${PEGNAV_PLUGIN_DIR}")

@@ -5,7 +5,7 @@ if(NOT PEGNAV_WITH_TORCH)
 endif()
 
 add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp
-                                  src/subgoal_net.cpp)
+                                  src/subgoal_net.cpp src/subgoal_policy.cpp)
 target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic pegnav::subgoal torch
                                      PRIVATE ${CMAKE_DL_LIBS})

@@ -190,7 +190,8 @@ Result<std::vector<Transition>> decode_transitions(const std::string& bytes) {
     t.next = next == no_graph ? nullptr : graphs[next];
     t.done = done == 1;
     if (action >= t.state->action_count()) return corrupt(at + "action out of range");
-    if (!t.oracle_cost.empty() && t.oracle_cost.size() != t.state->action_count())
+    // One value per action (the SAC teacher's costs) or several (the subgoal labels, three).
+    if (t.oracle_cost.size() % t.state->action_count() != 0)
       return corrupt(at + "oracle costs do not match the actions");
     if (!t.done && !t.next) return corrupt(at + "no next state although not done");
     t.action = static_cast<std::size_t>(action);

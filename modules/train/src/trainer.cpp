@@ -31,25 +31,18 @@
 
 #include "mpi_training.hpp"
 #include "rollouts.hpp"
+#include "setup.hpp"
+#include "subgoal_training.hpp"
 
 namespace pegnav::train {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using detail::Rollout;
 using detail::Task;
+using namespace detail::setup;
 
 namespace {
 
-
-/// The fields of one CSV line (RFC 4180 quoting, nav/csv.hpp); none when it is malformed.
-/// curves.csv is read line by line, so a map path holding a line break is not supported.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> f;
-  std::size_t pos = 0;
-  if (csv::next_record(line + "\n", pos, f) != csv::Read::record) f.clear();
-  return f;
-}
 
 struct CurveRow {
   std::int64_t episode = 0;
@@ -80,28 +73,6 @@ Result<std::vector<CurveRow>> read_curves(const fs::path& file) {
     }
   }
   return rows;
-}
-
-/// Truncates a CSV to its header plus the rows whose first column is <= `last` (a resumed run
-/// drops what was logged after its checkpoint, and a line torn by a kill, which always comes
-/// after it: the rows up to a checkpoint are flushed before it is written).
-Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* header) {
-  std::ifstream in(file);
-  std::vector<std::string> keep{header};
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    try {
-      if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= last &&
-          split_csv(line).size() == split_csv(header).size())
-        keep.push_back(line);
-    } catch (const std::exception&) {
-    }
-  }
-  in.close();
-  std::string text;
-  for (const auto& k : keep) text += k + "\n";
-  return files::write_atomically(file, text);
 }
 
 }  // namespace
@@ -224,95 +195,6 @@ Result<void> write_curves(const std::vector<CurveGroup>& groups, const fs::path&
 }
 
 namespace {
-
-/// The navigator config and the training parameters of a run (`--episodes` wins).
-struct Setup {
-  NavigatorConfig cfg;
-  TrainParams tp;
-};
-
-Result<Setup> load_setup(const TrainOptions& o) {
-  auto cfg = load_navigator_config(o.config, o.overrides);
-  if (!cfg) return std::move(cfg).error();
-  auto tp = parse_params<TrainParams>(cfg->training);
-  if (!tp) return std::move(tp).error();
-  if (o.episodes > 0) tp->episodes = o.episodes;
-  return Setup{std::move(*cfg), *tp};
-}
-
-struct Tasks {
-  std::vector<Task> train, validation;
-};
-
-/// Maps (the training split and the first half of the held-back maps, which also makes the
-/// map source dungeon_png) or generated seeds (no training tasks; a fixed validation set of
-/// seeds no training episode uses).
-Result<Tasks> make_tasks(const TrainOptions& o, const TrainParams& tp, NavigatorConfig& cfg) {
-  const fs::path maps = !o.maps.empty() ? o.maps : fs::path(tp.maps);
-  Tasks t;
-  if (!maps.empty()) {
-    EvalOptions eo;
-    eo.maps_dir = maps;
-    auto files = eval_tasks(eo);
-    if (!files) return std::move(files).error();
-    const auto n = static_cast<std::int64_t>(files->size());
-    if (n - tp.holdout < 1)
-      return make_error(Errc::invalid_input,
-                        fmt::format("{}: {} maps, but training.holdout holds back {}: nothing "
-                                    "left to train on",
-                                    maps.string(), n, tp.holdout));
-    const std::int64_t val_end = n - tp.holdout + (tp.holdout + 1) / 2;
-    for (std::int64_t i = 0; i < n; ++i) {
-      const auto& f = (*files)[static_cast<std::size_t>(i)];
-      Task task{f.map, f.map_path, 0};
-      if (i < n - tp.holdout)
-        t.train.push_back(task);
-      else if (i < val_end)
-        t.validation.push_back(task);
-    }
-    if (t.validation.empty() && tp.eval_every > 0)
-      return make_error(Errc::invalid_input,
-                        fmt::format("{}: training.holdout {} leaves no validation map for the "
-                                    "periodic evaluation (hold back at least 2, or set "
-                                    "training.eval_every: 0)",
-                                    maps.string(), tp.holdout));
-    auto& ms = cfg.map_source;
-    if (ms.plugin != "dungeon_png") ms.values.clear();
-    ms.plugin = "dungeon_png";
-  } else if (cfg.map_source.plugin.empty()) {
-    return make_error(Errc::invalid_input,
-                      o.config.string() + ": no training maps (give --maps DIR, training.maps, "
-                                          "or a navigator.map_source)");
-  }
-  if (t.validation.empty())
-    for (std::int64_t i = 0; i < tp.eval_episodes; ++i)
-      t.validation.push_back(
-          {fmt::format("validation:{}", i), "", (1ULL << 62) + static_cast<std::uint64_t>(i)});
-  if (static_cast<std::int64_t>(t.validation.size()) > tp.eval_episodes)
-    t.validation.resize(static_cast<std::size_t>(tp.eval_episodes));
-  return t;
-}
-
-/// `--resume` needs a checkpoint in `--out`, a new run an `--out` without one.
-Result<void> prepare_run_dir(const TrainOptions& o) {
-  const fs::path ckpt = o.out / run_files::checkpoint;
-  if (o.resume && !fs::exists(ckpt))
-    return make_error(Errc::invalid_input,
-                      (o.out).string() + ": --resume, but there is no " +
-                          std::string(run_files::checkpoint) + " to continue from");
-  if (!o.resume && fs::exists(ckpt))
-    return make_error(Errc::invalid_input,
-                      o.out.string() + ": already holds a training run (use --resume to continue "
-                                       "it, or another --out)");
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) return make_error(Errc::io, o.out.string() + ": " + ec.message());
-  return ok();
-}
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 /// A run in progress: the agent, its progress, the replay buffer, the logs of the run
 /// directory. `open` starts or resumes it, each `step` collects one batch of episodes (one per
@@ -523,19 +405,6 @@ class Training {
   double rollout_s_ = 0.0, update_s_ = 0.0, env_steps_ = 0.0, updates_here_ = 0.0;
 };
 
-/// The task of training episode i: the seed derived from the run's, and the map it draws from
-/// the split (or a generated map of that seed).
-detail::TaskOf training_tasks(std::vector<Task> train, std::uint64_t run_seed) {
-  return [train = std::move(train), run_seed](std::int64_t i) {
-    const std::uint64_t seed = derive_seed(run_seed, static_cast<std::uint64_t>(i));
-    if (train.empty())
-      return Task{fmt::format("generated:{}", seed % (1ULL << 40)), "", seed % (1ULL << 40)};
-    Task t = train[seed % train.size()];
-    t.seed = seed;
-    return t;
-  };
-}
-
 /// What a rank needs before it trains: the setup, the tasks and its navigators.
 struct Prepared {
   Setup setup;
@@ -600,6 +469,16 @@ Result<TrainSummary> run_training(const TrainOptions& o, const Registry& registr
     return std::move(prepared).error();
   }
   auto& p = *prepared;
+  if (p.setup.tp.algorithm == "subgoal") {
+    if (job && job->ranks() > 1) {
+      // The other ranks wait for orders: the message, then the job ends.
+      log::error("train: --mpi: training.algorithm subgoal runs in one process (its threads: "
+                 "training.threads)");
+      std::fflush(stderr);
+      detail::abort_mpi_job(2);
+    }
+    return detail::run_subgoal_training(o, p.setup, std::move(p.tasks), std::move(p.workers));
+  }
   auto task_of = training_tasks(p.tasks.train, o.seed);
   auto collector = job ? job->collector(std::move(p.workers), std::move(task_of), p.setup.tp)
                        : detail::threaded_collector(std::move(p.workers), std::move(task_of),

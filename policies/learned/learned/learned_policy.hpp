@@ -82,6 +82,12 @@ std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt1993
 std::string shipped_weights_path(const std::string& plugin_file,
                                  const std::string& model = "learned");
 
+/// The weights file a policy loads: `weights` when given, else the shipped model `model`
+/// (`shipped_weights_path` of the loaded plugin). Refuses (invalid_input, naming `policy`) a
+/// model name that is not letters, digits, '_' and '-', and a file that does not exist.
+Result<std::string> resolve_weights(const std::string& weights, const std::string& model,
+                                    const std::string& policy);
+
 /// Tunes glibc so that LibTorch's large temporary buffers are reused instead of returned to
 /// the OS and mapped again on every call (the VM pays heavily for fresh pages). Idempotent.
 void tune_allocator_for_torch();

@@ -13,6 +13,8 @@
 #include <torch/torch.h>
 
 #include "learned/network.hpp"
+#include "learned/planner_inputs.hpp"
+#include "pegnav/core/scenario.hpp"
 #include "pegnav/subgoal/labels.hpp"
 #include "pegnav/subgoal/search.hpp"
 
@@ -34,6 +36,23 @@ TORCH_MODULE(SubgoalNet);
 /// The estimates of `input`'s action nodes, in `action_indices` order (one forward pass, no
 /// gradient). Costs in metres, p in [0, 1].
 std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input);
+
+/// The decision of learned subgoal planning: the predictor's estimates on `input`'s action
+/// nodes (with `planner`, on the input with the planner columns appended from `state`'s
+/// belief), the travel distances on the roadmap (Dijkstra from the robot vertex, then from each
+/// of the `max_frontiers` frontiers of lowest one-step cost D + P R_S + (1 - P) R_E; the straight
+/// distance for a node without a roadmap vertex, and for every node when none is reachable on
+/// the roadmap), and the first frontier of the cheapest ordering (`subgoal::best_ordering`).
+/// Returns an index into `input.action_indices`. Deterministic. Fails (invalid_input) without a
+/// roadmap, or without a belief when `planner` is given.
+struct SubgoalDecision {
+  std::size_t action = 0;
+  double cost = 0.0;  ///< the expected cost of the best ordering (metres)
+  std::vector<subgoal::FrontierEstimate> estimates;  ///< per action
+};
+Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input,
+                                       const NavState& state, PlannerInputs* planner,
+                                       std::size_t max_frontiers = 8);
 
 /// The labels of a batch as tensors [B, N] (0 off the action nodes): `reaches` (0 / 1), and
 /// the two targets log(1 + R / s) (0 where the label does not apply).

@@ -49,25 +49,34 @@ std::string this_library() {
 }
 }  // namespace
 
+Result<std::string> resolve_weights(const std::string& weights, const std::string& model,
+                                    const std::string& policy) {
+  if (weights.empty() &&
+      (model.empty() || model.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                                "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+                            std::string::npos))
+    return make_error(Errc::invalid_input,
+                      policy + " policy: model '" + model +
+                          "': not a shipped model's name (letters, digits, _ and -); set weights "
+                          "to a file instead");
+  std::string file = weights.empty() ? shipped_weights_path(this_library(), model) : weights;
+  if (!fs::exists(file))
+    return make_error(Errc::invalid_input,
+                      policy + " policy: weights file '" + file + "' does not exist" +
+                          (weights.empty() ? " (no shipped model '" + model +
+                                                 "' in this installation)"
+                                           : ""));
+  return file;
+}
+
 LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) {
   tune_allocator_for_torch();
   torch::set_num_threads(static_cast<int>(p.threads));
-  if (p.weights.empty() &&
-      (p.model.empty() || p.model.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
-                                                    "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
-                              std::string::npos))
-    throw ErrorException(make_error(Errc::invalid_input,
-                                    "learned policy: model '" + p.model +
-                                        "': not a shipped model's name (letters, digits, _ and "
-                                        "-); set weights to a file instead"));
-  impl_->file = p.weights.empty() ? shipped_weights_path(this_library(), p.model) : p.weights;
+  auto file = resolve_weights(p.weights, p.model, "learned");
+  if (!file) throw ErrorException(std::move(file).error());
+  impl_->file = *file;
   impl_->greedy = p.selection == "greedy";
   impl_->interval = p.decision_interval;
-  if (!fs::exists(impl_->file))
-    throw ErrorException(make_error(
-        Errc::invalid_input,
-        "learned policy: weights file '" + impl_->file + "' does not exist" +
-            (p.weights.empty() ? " (no shipped model '" + p.model + "' in this installation)" : "")));
   auto actor = learned::load_actor(impl_->file);
   if (!actor) throw ErrorException(make_error(Errc::invalid_input,
                                               "learned policy: " + actor.error().message));

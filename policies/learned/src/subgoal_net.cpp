@@ -1,8 +1,11 @@
 #include "learned/subgoal_net.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <stdexcept>
+
+#include "pegnav/geodesic/geodesic_cost.hpp"
 
 namespace pegnav::learned {
 
@@ -28,6 +31,79 @@ std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const 
   for (const auto a : input.action_indices)
     out.push_back({1.0 / (1.0 + std::exp(-double(acc[a][0]))), cost(acc[a][1]), cost(acc[a][2])});
   return out;
+}
+
+Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input,
+                                       const NavState& state, PlannerInputs* planner,
+                                       std::size_t max_frontiers) {
+  if (!state.roadmap)
+    return make_error(Errc::invalid_input, "learned_subgoal: the navigation state has no roadmap");
+  if (input.action_indices.empty())
+    return make_error(Errc::invalid_input, "learned_subgoal: the policy graph has no action");
+  SubgoalDecision d;
+  if (planner) {
+    auto full = planner->augment(input, state);
+    if (!full) return std::move(full).error();
+    d.estimates = subgoal_estimates(net, *full);
+  } else {
+    d.estimates = subgoal_estimates(net, input);
+  }
+  const Roadmap& g = *state.roadmap;
+  const std::size_t n = input.action_indices.size();
+  auto vertex_of = [&](std::size_t a) {
+    const auto node = static_cast<std::size_t>(input.action_indices[a]);
+    const RoadmapVertex v = node < input.vertices.size() ? input.vertices[node] : no_vertex;
+    return v < boost::num_vertices(g) ? v : no_vertex;
+  };
+  auto position = [&](std::size_t a) {
+    return input.positions[static_cast<std::size_t>(input.action_indices[a])];
+  };
+  const Point2 robot = state.robot.position();
+  const auto from_robot = roadmap_distances(g, state.robot_vertex);
+  std::vector<double> to(n);
+  bool any = false;
+  for (std::size_t a = 0; a < n; ++a) {
+    const RoadmapVertex v = vertex_of(a);
+    to[a] = v != no_vertex ? from_robot[v] : distance(robot, position(a));
+    any = any || std::isfinite(to[a]);
+  }
+  // No frontier reachable on the roadmap (the robot off it): straight distances, so the robot
+  // still moves, as the optimistic planner does.
+  const bool straight = !any;
+  if (straight)
+    for (std::size_t a = 0; a < n; ++a) to[a] = distance(robot, position(a));
+  // The frontiers of the orderings: the max_frontiers of lowest one-step cost.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto one_step = [&](std::size_t a) {
+    const auto& e = d.estimates[a];
+    return to[a] + e.p_success * e.success_cost + (1.0 - e.p_success) * e.explore_cost;
+  };
+  const std::size_t k = std::min(n, std::clamp<std::size_t>(max_frontiers, 1, 16));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return one_step(a) < one_step(b); });
+  order.resize(k);
+  std::vector<double> sub_to(k), between(k * k, 0.0);
+  std::vector<subgoal::FrontierEstimate> sub_est(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    sub_to[i] = to[order[i]];
+    sub_est[i] = d.estimates[order[i]];
+    const RoadmapVertex vi = vertex_of(order[i]);
+    const auto from_i = (!straight && vi != no_vertex) ? roadmap_distances(g, vi)
+                                                       : std::vector<double>{};
+    for (std::size_t j = 0; j < k; ++j) {
+      if (i == j) continue;
+      const RoadmapVertex vj = vertex_of(order[j]);
+      between[i * k + j] = (!from_i.empty() && vj != no_vertex)
+                               ? from_i[vj]
+                               : distance(position(order[i]), position(order[j]));
+    }
+  }
+  auto choice = subgoal::best_ordering(sub_to, between, sub_est, k);
+  if (!choice) return std::move(choice).error();
+  d.action = order[choice->first];
+  d.cost = choice->cost;
+  return d;
 }
 
 SubgoalTargets subgoal_targets(const GraphBatch& batch,

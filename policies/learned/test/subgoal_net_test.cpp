@@ -97,3 +97,78 @@ TEST_CASE("subgoal predictor files round-trip and refuse what they are not",
   CHECK_FALSE(load_subgoal_net((dir / "missing.pt").string()).ok());
   fs::remove_all(dir);
 }
+
+namespace {
+
+/// A predictor whose estimates are the same for every frontier: P = sigmoid(logit), and both
+/// costs 100 (e^0.1 - 1) m = 10.5 m.
+SubgoalNet constant_predictor(float logit) {
+  SubgoalNet net(small_config());
+  torch::NoGradGuard ng;
+  net->out->weight.zero_();
+  net->out->bias.copy_(torch::tensor({logit, 0.1f, 0.1f}));
+  net->eval();
+  return net;
+}
+
+}  // namespace
+
+TEST_CASE("the subgoal decision travels on the roadmap and orders the frontiers",
+          "[learned][subgoal]") {
+  // Robot at the origin; frontier A 3 m away in a straight line but 23 m on the roadmap (round
+  // a wall), frontier B 8 m away on a direct edge.
+  Roadmap g;
+  const auto r = add_node(g, {0, 0}), up = add_node(g, {0, 10}), over = add_node(g, {3, 10});
+  const auto a = add_node(g, {3, 0}, NodeCategory::frontier);
+  const auto b = add_node(g, {8, 0}, NodeCategory::frontier);
+  connect(g, r, up);
+  connect(g, up, over);
+  connect(g, over, a);
+  connect(g, r, b);
+  PolicyInput in;
+  in.features = FeatureMatrix::Zero(3, feature::count);
+  in.positions = {{0, 0}, {3, 0}, {8, 0}};
+  in.vertices = {r, a, b};
+  in.edges = {{0, 1}, {0, 2}};
+  in.robot_index = 0;
+  in.action_indices = {1, 2};
+  NavState state;
+  state.roadmap = &g;
+  state.robot_vertex = r;
+  state.robot = Pose2{0, 0, 0};
+  for (const float logit : {10.0f, -10.0f}) {
+    // Sure success (cost D + R_S) or sure failure (D(r, f1) + R_E + D(f1, f2) + R_E, where
+    // D(B, A) = 31 m): B first either way, since B is nearer on the roadmap.
+    auto net = constant_predictor(logit);
+    auto d = subgoal_decide(net, in, state, nullptr);
+    REQUIRE(d.ok());
+    CHECK(d->action == 1);
+    REQUIRE(d->estimates.size() == 2);
+    const double cost = 100.0 * std::expm1(0.1);
+    CHECK(d->estimates[0].success_cost == Approx(cost).epsilon(1e-4));
+    if (logit > 0) CHECK(d->cost == Approx(8.0 + cost).epsilon(1e-3));
+    else CHECK(d->cost == Approx(8.0 + cost + 31.0 + cost).epsilon(1e-3));
+    // One frontier in the search: the one of lowest one-step cost, B.
+    auto one = subgoal_decide(net, in, state, nullptr, 1);
+    REQUIRE(one.ok());
+    CHECK(one->action == 1);
+  }
+  SECTION("off the roadmap, straight distances: A is nearer") {
+    state.robot_vertex = no_vertex;
+    auto net = constant_predictor(10.0f);
+    auto d = subgoal_decide(net, in, state, nullptr);
+    REQUIRE(d.ok());
+    CHECK(d->action == 0);
+  }
+  SECTION("refusals") {
+    auto net = constant_predictor(0.0f);
+    NavState none = state;
+    none.roadmap = nullptr;
+    auto d = subgoal_decide(net, in, none, nullptr);
+    REQUIRE_FALSE(d.ok());
+    CHECK_THAT(d.error().message, Catch::Contains("no roadmap"));
+    PlannerInputs planner(1);
+    auto p = subgoal_decide(net, in, state, &planner);  // no belief for the planner columns
+    REQUIRE_FALSE(p.ok());
+  }
+}

@@ -49,6 +49,8 @@ struct Transition {
   /// Per action (same order as state->action_indices): the cost a clairvoyant planner gives
   /// it, d_roadmap(robot, a) + true geodesic(a, goal), in metres (+inf: cut off). Computed by
   /// the trainer from the ground truth, never an input of the network; empty when not used.
+  /// A subgoal training run (training.algorithm subgoal) keeps its labelled decisions in the
+  /// same buffer with three values per action here (its labels; SAC skips such rows).
   std::vector<float> oracle_cost;
 };
 

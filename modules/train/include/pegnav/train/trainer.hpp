@@ -31,6 +31,11 @@ namespace pegnav::train {
 
 /// The `training:` block of a training config (flat keys).
 struct TrainParams {
+  /// sac: the paper's discrete SAC; subgoal: the supervised training of the learned subgoal
+  /// planner's predictor (docs/subgoal.md).
+  std::string algorithm = "sac";
+  double random_choice = 0.2;       ///< subgoal: share of the collector's random choices
+  std::int64_t max_frontiers = 8;   ///< subgoal: frontiers of the evaluation's ordering search
   // Schedule.
   std::int64_t episodes = 3000;        ///< total training episodes (--episodes overrides)
   std::int64_t threads = 2;            ///< parallel rollout threads
@@ -63,6 +68,20 @@ struct TrainParams {
   static auto fields() {
     using P = TrainParams;
     return std::tuple{
+        param("algorithm", &P::algorithm,
+              "sac: discrete SAC (the paper); subgoal: supervised training of the learned "
+              "subgoal planner's predictor on labels from the ground truth (docs/subgoal.md; "
+              "lr_actor is its learning rate, replay_capacity the samples kept, "
+              "updates_per_transition the updates per labelled decision)")
+            .one_of({"sac", "subgoal"}),
+        param("random_choice", &P::random_choice,
+              "subgoal: probability that the data collector (the optimistic planner) takes a "
+              "uniformly random frontier instead")
+            .in(0.0, 1.0),
+        param("max_frontiers", &P::max_frontiers,
+              "subgoal: frontiers the ordering search of the evaluation spans (learned_subgoal's "
+              "max_frontiers)")
+            .in(1, 16),
         param("episodes", &P::episodes, "training episodes").in(1, 1e9),
         param("threads", &P::threads, "parallel rollout threads").in(1, 256),
         param("torch_threads", &P::torch_threads, "LibTorch threads for updates").in(1, 256),
@@ -213,6 +232,8 @@ inline constexpr const char* curves_csv = "curves.csv";
 inline constexpr const char* curves_png = "curves.png";
 inline constexpr const char* eval_csv = "eval.csv";
 inline constexpr const char* config = "config.yaml";
+inline constexpr const char* loss_csv = "loss.csv";  ///< training.algorithm subgoal
+inline constexpr const char* loss_png = "loss.png";  ///< training.algorithm subgoal
 }  // namespace run_files
 
 /// The columns of curves.csv (one row per training episode).
@@ -220,6 +241,11 @@ inline constexpr const char* curves_csv_header =
     "episode,seed,map,reward,steps,decisions,success,path_length_m,spl,alpha,updates,wall_s";
 /// The columns of eval.csv (one row per held-back evaluation).
 inline constexpr const char* eval_csv_header = "episode,updates,episodes,sr,spl,reward,steps";
+
+/// The columns of loss.csv (training.algorithm subgoal; one row per collection step that
+/// updated or evaluated): the mean training loss of the step's updates, and the loss on the
+/// labelled decisions of the held-back evaluation (empty when none ran).
+inline constexpr const char* loss_csv_header = "episode,updates,samples,loss,validation_loss";
 
 /// Mean ± std over runs (seeds) of episode reward and steps, in windows of `window` episodes:
 /// reads each run's curves.csv, writes DIR/curves.csv (episode,reward_mean,reward_std,
