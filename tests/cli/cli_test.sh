@@ -54,9 +54,9 @@ expect 0 "fidelity: kinematic" -- config --config "$tmp/base.yaml" --set fidelit
 expect 0 "plugin: optimistic" -- config --config "$configs/optimistic.yaml"
 expect 0 "difficulty: complex" -- config --config "$configs/utility.yaml"
 # Every runnable config that ships composes with its plugins and model (base.yaml and
-# train.yaml are bases that name no policy).
+# train*.yaml are bases that name no policy).
 for c in "$configs"/*.yaml; do
-  case "$(basename "$c")" in base.yaml | train.yaml) continue ;; esac
+  case "$(basename "$c")" in base.yaml | train.yaml | train_subgoal.yaml) continue ;; esac
   expect 0 "frontier_policy" -- config --config "$c"
 done
 expect 2 "malformed.yaml:3: malformed YAML" -- config --config "$tmp/malformed.yaml"
@@ -139,6 +139,24 @@ expect 2 "--map or --difficulty is required" -- figure --config "$tmp/base.yaml"
 expect 2 "nope.yaml" -- figure --config "$tmp/nope.yaml" --difficulty easy --out "$tmp/f.png"
 expect 2 "cannot write PNG" -- figure --config "$tmp/base.yaml" --difficulty easy --side 100 \
   --out "$tmp/no/such/dir/f.png"
+
+# pegnav plot: columns of a CSV file as line charts; bad columns and cells are named.
+printf 'layouts,spl,oracle\n1000,0.9,0.96\n5000,,0.96\n20000,0.93,0.96' > "$tmp/scaling.csv"
+expect 0 "wrote $tmp/scaling.png" -- plot --csv "$tmp/scaling.csv" --x layouts --log-x \
+  --panel "SPL=spl,oracle" --panel "oracle=oracle" --out "$tmp/scaling.png"
+[ -s "$tmp/scaling.png" ] || { echo "FAIL: plot wrote no PNG"; failures=$((failures + 1)); }
+expect 2 "no column 'gap' (--panel 'SPL=gap')" -- plot --csv "$tmp/scaling.csv" --x layouts \
+  --panel "SPL=gap" --out "$tmp/x.png"
+expect 2 "no column 'n' (--x)" -- plot --csv "$tmp/scaling.csv" --x n --panel "SPL=spl" \
+  --out "$tmp/x.png"
+expect 2 "expected TITLE=COLUMN" -- plot --csv "$tmp/scaling.csv" --x layouts --panel spl \
+  --out "$tmp/x.png"
+printf 'layouts,spl\n1000,high\n' > "$tmp/bad.csv"
+expect 2 "bad.csv:2: column 'spl': 'high' is not a number" -- plot --csv "$tmp/bad.csv" \
+  --x layouts --panel "SPL=spl" --out "$tmp/x.png"
+printf 'layouts,spl\n1000\n' > "$tmp/short.csv"
+expect 2 "short.csv:2: 1 fields, the header has 2" -- plot --csv "$tmp/short.csv" \
+  --x layouts --panel "SPL=spl" --out "$tmp/x.png"
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -34,5 +34,6 @@ void add_plugins_command(CLI::App& app, Common& common, Action& action);
 void add_config_command(CLI::App& app, Common& common, Action& action);
 void add_episode_commands(CLI::App& app, Common& common, Action& action);
 void add_maps_command(CLI::App& app, Common& common, Action& action);
+void add_plot_command(CLI::App& app, Common& common, Action& action);
 
 }  // namespace pegnav::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   pegnav::cli::add_config_command(app, common, action);
   pegnav::cli::add_episode_commands(app, common, action);
   pegnav::cli::add_maps_command(app, common, action);
+  pegnav::cli::add_plot_command(app, common, action);
 
   try {
     app.parse(argc, argv);
