@@ -33,35 +33,51 @@ constexpr const char* checkpoint_tag = "pegnav-subgoal-checkpoint-v1";
 
 /// A labelled decision is kept in the replay buffer's format (train/replay.hpp), so that the
 /// samples of a run survive a kill like a SAC run's experience: `state` is the policy graph as
-/// the predictor reads it, `oracle_cost` three numbers per action in `action_indices` order —
-/// 1 or 0 (the goal is reached through it), the success cost and the explore cost (metres).
+/// the predictor reads it, `oracle_cost` four numbers per action in `action_indices` order —
+/// 1 or 0 (the goal is reached through it), the success cost and the explore cost (metres), and
+/// the optimistic geodesic to the goal the success cost is predicted above (0 without planner
+/// columns).
+constexpr std::size_t values_per_action = 4;
+
 Transition to_sample(std::shared_ptr<const PolicyInput> graph,
-                     const std::vector<subgoal::FrontierLabel>& labels) {
+                     const std::vector<subgoal::FrontierLabel>& labels,
+                     const std::vector<double>& optimistic) {
   Transition t;
   t.state = std::move(graph);
   t.done = true;
-  for (const auto& l : labels) {
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const auto& l = labels[i];
     t.oracle_cost.push_back(l.reaches_goal ? 1.0f : 0.0f);
     t.oracle_cost.push_back(static_cast<float>(l.success_cost));
     t.oracle_cost.push_back(static_cast<float>(l.explore_cost));
+    t.oracle_cost.push_back(static_cast<float>(optimistic[i]));
   }
   return t;
 }
 
 std::vector<subgoal::FrontierLabel> labels_of(const Transition& t) {
-  std::vector<subgoal::FrontierLabel> out(t.oracle_cost.size() / 3);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = {t.oracle_cost[3 * i] > 0.5f, t.oracle_cost[3 * i + 1], t.oracle_cost[3 * i + 2]};
+  std::vector<subgoal::FrontierLabel> out(t.oracle_cost.size() / values_per_action);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const float* v = &t.oracle_cost[values_per_action * i];
+    out[i] = {v[0] > 0.5f, v[1], v[2]};
+  }
   return out;
 }
 
-/// A sample file's samples must each carry three labels per action.
+std::vector<double> optimistic_of(const Transition& t) {
+  std::vector<double> out(t.oracle_cost.size() / values_per_action);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = t.oracle_cost[values_per_action * i + 3];
+  return out;
+}
+
+/// A sample file's samples must each carry the four values per action.
 Result<void> check_samples(const ReplayBuffer& data, const fs::path& file) {
   for (const Transition* t : data.in_order())
-    if (!t->state || t->oracle_cost.size() != 3 * t->state->action_count())
+    if (!t->state || t->oracle_cost.size() != values_per_action * t->state->action_count())
       return make_error(Errc::invalid_input,
                         file.string() + ": not the samples of a subgoal training run (a "
-                                        "sample without three labels per action)");
+                                        "sample without four values per action: three labels "
+                                        "and the optimistic distance)");
   return ok();
 }
 
@@ -85,14 +101,18 @@ Result<Transition> labelled(const PolicyInput& in, const NavState& state, const 
   auto labels = subgoal::label_frontiers(frontiers, *l.truth, *state.belief, state.goal, lp);
   if (!labels) return std::move(labels).error();
   std::shared_ptr<const PolicyInput> g;
+  std::vector<double> optimistic(in.action_count(), 0.0);
   if (l.planner) {
     auto full = l.planner->augment(in, state);
     if (!full) return std::move(full).error();
     g = std::make_shared<const PolicyInput>(std::move(*full));
+    for (std::size_t i = 0; i < in.action_count(); ++i)
+      optimistic[i] =
+          l.planner->last_costs()[static_cast<std::size_t>(in.action_indices[i])].to_goal;
   } else {
     g = std::make_shared<const PolicyInput>(in);
   }
-  return to_sample(std::move(g), *labels);
+  return to_sample(std::move(g), *labels, optimistic);
 }
 
 /// The data collector: the optimistic planner's choice, replaced by a uniformly random action
@@ -358,12 +378,14 @@ class SubgoalTraining {
   double loss_of(std::span<const Transition* const> samples, bool train) {
     std::vector<const PolicyInput*> graphs;
     std::vector<std::vector<subgoal::FrontierLabel>> labels;
+    std::vector<std::vector<double>> optimistic;
     for (const Transition* t : samples) {
       graphs.push_back(t->state.get());
       labels.push_back(labels_of(*t));
+      optimistic.push_back(optimistic_of(*t));
     }
     const auto batch = learned::make_batch(graphs, net_->config);
-    const auto targets = learned::subgoal_targets(batch, labels);
+    const auto targets = learned::subgoal_targets(batch, labels, optimistic);
     if (!train) {
       torch::NoGradGuard ng;
       return learned::subgoal_loss(net_->forward(batch), batch, targets).item<double>();

@@ -96,18 +96,22 @@ TEST_CASE("train subgoal: a short run labels, learns, evaluates, and --resume co
     const auto comma = last.rfind(',');
     CHECK(std::stod(last.substr(comma + 1)) > 0.0);
   }
-  // Samples: every decision of the collector, three labels per action; a success cost where
-  // the goal is reached through the frontier, +inf where it is not.
+  // Samples: every decision of the collector, three labels per action and the optimistic
+  // distance; a success cost where the goal is reached through the frontier, +inf where it is
+  // not; the true success cost no shorter than the optimistic one but by the labels' and the
+  // planner's search radii.
   auto data = ReplayBuffer::load(o.out / run_files::replay, 100000);
   REQUIRE(data.ok());
   CHECK(static_cast<std::int64_t>(data->size()) == r->progress.transitions);
   std::size_t reaching = 0, labels = 0;
   for (const Transition* t : data->in_order()) {
-    REQUIRE(t->oracle_cost.size() == 3 * t->state->action_count());
+    REQUIRE(t->oracle_cost.size() == 4 * t->state->action_count());
     for (std::size_t i = 0; i < t->state->action_count(); ++i) {
-      const bool reaches = t->oracle_cost[3 * i] > 0.5f;
-      CHECK(std::isfinite(t->oracle_cost[3 * i + 1]) == reaches);
-      CHECK(t->oracle_cost[3 * i + 2] >= 0.0f);
+      const float* v = &t->oracle_cost[4 * i];
+      const bool reaches = v[0] > 0.5f;
+      CHECK(std::isfinite(v[1]) == reaches);
+      CHECK(v[2] >= 0.0f);
+      if (reaches && std::isfinite(v[3])) CHECK(v[1] > v[3] - 2.0f);
       reaching += reaches;
       ++labels;
     }
@@ -150,7 +154,7 @@ TEST_CASE("train subgoal: a short run labels, learns, evaluates, and --resume co
     CHECK(r2->progress.updates > r->progress.updates);
     CHECK(rows(o.out / run_files::curves_csv) == 6);
   }
-  SECTION("samples without three labels per action are refused on resume") {
+  SECTION("samples without four values per action are refused on resume") {
     // A SAC run's replay: one teacher cost per action, or none.
     auto b = ReplayBuffer::load(o.out / run_files::replay, 100000);
     REQUIRE(b.ok());
@@ -165,7 +169,7 @@ TEST_CASE("train subgoal: a short run labels, learns, evaluates, and --resume co
     auto r2 = run_training(again, testing::built_plugins());
     REQUIRE_FALSE(r2.ok());
     CHECK_THAT(r2.error().message, Catch::Contains("replay.bin") &&
-                                       Catch::Contains("three labels per action"));
+                                       Catch::Contains("four values per action"));
   }
 }
 

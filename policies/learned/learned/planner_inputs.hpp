@@ -29,6 +29,7 @@
 /// docs/learned.md, "Inputs".
 
 #include <cstddef>
+#include <vector>
 
 #include "learned/config.hpp"
 #include "pegnav/core/frontier_policy.hpp"
@@ -52,6 +53,9 @@ class PlannerInputs {
   /// `in` with `planner_columns(level)` columns appended after its first `feature::count`
   /// ones. Needs `state.belief`; fails (invalid_input) without it.
   Result<PolicyInput> augment(const PolicyInput& in, const NavState& state);
+  /// The costs of every node of the graph `augment` read last (index = node): d_roadmap from the
+  /// robot and the optimistic geodesic to the goal, as in columns 3 and 4 before scaling.
+  const std::vector<NodeCost>& last_costs() const noexcept { return costs_; }
   /// Geodesic fields computed so far (one per belief content).
   std::size_t field_computations() const noexcept { return cache_.computations(); }
   void reset() noexcept { cache_.clear(); }
@@ -60,6 +64,7 @@ class PlannerInputs {
   std::int64_t level_;
   PlannerInputParams p_;
   GoalFieldCache cache_;
+  std::vector<NodeCost> costs_;
 };
 
 }  // namespace pegnav::learned

@@ -2,11 +2,16 @@
 /// The predictor of learned subgoal planning (issue 19, docs/subgoal.md): the graph trunk of the
 /// learned policy over the whole policy graph (non-local context), then a per-node head with
 /// three outputs — the logit of P_S (the goal is reached through this frontier), and
-/// log(1 + R_S / s) and log(1 + R_E / s) with s = `cost_scale` metres (the cost beyond it if
-/// so, the cost of exploring it and coming back if not). Read on the action nodes only.
-/// Trained by supervision on `subgoal::label_frontiers` (`subgoal_loss`).
+/// log(1 + (R_S - o) / s) and log(1 + R_E / s) with s = `subgoal_cost_scale` metres: the cost
+/// beyond it if so, as its excess over the optimistic planner's geodesic o from the frontier to
+/// the goal (unknown cells free; 0 when the model reads no planner columns or o is infinite), and
+/// the cost of exploring it and coming back if not. A predictor that outputs 0 for the excess
+/// and P_S = 1 therefore decides as the optimistic planner does, and learns where to differ.
+/// Read on the action nodes only. Trained by supervision on `subgoal::label_frontiers`
+/// (`subgoal_loss`).
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,12 +39,14 @@ struct SubgoalNetImpl : torch::nn::Module {
 TORCH_MODULE(SubgoalNet);
 
 /// The estimates of `input`'s action nodes, in `action_indices` order (one forward pass, no
-/// gradient). Costs in metres, p in [0, 1].
-std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input);
+/// gradient). Costs in metres, p in [0, 1]. `optimistic[i]`: action i's optimistic geodesic to
+/// the goal, the base of its success cost (empty, or a non-finite entry: 0).
+std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input,
+                                                         std::span<const double> optimistic = {});
 
 /// The decision of learned subgoal planning: the predictor's estimates on `input`'s action
 /// nodes (with `planner`, on the input with the planner columns appended from `state`'s
-/// belief), the travel distances on the roadmap (Dijkstra from the robot vertex, then from each
+/// belief, and the optimistic geodesics as the success costs' base), the travel distances on the roadmap (Dijkstra from the robot vertex, then from each
 /// of the `max_frontiers` frontiers of lowest one-step cost D + P R_S + (1 - P) R_E; the straight
 /// distance for a node without a roadmap vertex, and for every node when none is reachable on
 /// the roadmap), and the first frontier of the cheapest ordering (`subgoal::best_ordering`).
@@ -59,20 +66,23 @@ Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input
 struct SubgoalTargets {
   torch::Tensor reaches, success, explore;
 };
-/// `labels[b][i]` is the label of action i of graph b (`action_indices` order). Throws
-/// std::invalid_argument when a graph's label count differs from its action count.
+/// `labels[b][i]` is the label of action i of graph b (`action_indices` order), `optimistic[b][i]`
+/// its optimistic geodesic (the success cost's base; empty: 0 everywhere; a non-finite entry: 0).
+/// Throws std::invalid_argument when a graph's label or base count differs from its action count.
 SubgoalTargets subgoal_targets(const GraphBatch& batch,
-                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels);
+                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels,
+                               const std::vector<std::vector<double>>& optimistic = {});
 
 /// Mean over the action nodes of: binary cross-entropy of P_S, plus the absolute error of the
 /// R_S output where the frontier reaches the goal and of the R_E output where it does not.
 torch::Tensor subgoal_loss(const torch::Tensor& output, const GraphBatch& batch,
                            const SubgoalTargets& targets);
 
-/// Weights files: the network config record, the format tag `pegnav-subgoal-v1` and the
+/// Weights files: the network config record, the format tag `pegnav-subgoal-v2` (v2: the success
+/// output is the excess over the optimistic geodesic; v1 files are refused) and the
 /// network's tensors; the same refusals as the actor's (missing, corrupt, another format,
 /// a tensor of another shape, NaN).
-inline constexpr const char* subgoal_format = "pegnav-subgoal-v1";
+inline constexpr const char* subgoal_format = "pegnav-subgoal-v2";
 Result<void> save_subgoal_net(const SubgoalNet& net, const std::string& file);
 Result<SubgoalNet> load_subgoal_net(const std::string& file);
 

@@ -49,7 +49,8 @@ Result<PolicyInput> PlannerInputs::augment(const PolicyInput& in, const NavState
       cache_.get(*state.belief, state.goal, state.robot_radius, /*unknown_as_free=*/true);
   const OccupancyGrid& grid = cache_.grid();
   const double search = field_search_radius(state.robot_radius, grid);
-  const auto costs = node_costs(in, state, field, grid, search);
+  costs_ = node_costs(in, state, field, grid, search);
+  const auto& costs = costs_;
   double best = std::numeric_limits<double>::infinity();
   for (const auto a : in.action_indices)
     best = std::min(best, costs[static_cast<std::size_t>(a)].total());

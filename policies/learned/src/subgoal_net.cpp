@@ -20,7 +20,8 @@ torch::Tensor SubgoalNetImpl::forward(const GraphBatch& batch) {
   return y.masked_fill(batch.action_mask.logical_not().unsqueeze(-1), 0.0);
 }
 
-std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input) {
+std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const PolicyInput& input,
+                                                         std::span<const double> optimistic) {
   c10::InferenceMode guard;
   const PolicyInput* graphs[] = {&input};
   const auto y = net->forward(make_batch(graphs, net->config))[0];  // [N, 3]
@@ -28,8 +29,12 @@ std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const 
   std::vector<subgoal::FrontierEstimate> out;
   out.reserve(input.action_indices.size());
   auto cost = [](float v) { return std::max(0.0, subgoal_cost_scale * std::expm1(double(v))); };
-  for (const auto a : input.action_indices)
-    out.push_back({1.0 / (1.0 + std::exp(-double(acc[a][0]))), cost(acc[a][1]), cost(acc[a][2])});
+  for (std::size_t i = 0; i < input.action_indices.size(); ++i) {
+    const auto a = input.action_indices[i];
+    const double base = i < optimistic.size() && std::isfinite(optimistic[i]) ? optimistic[i] : 0.0;
+    out.push_back({1.0 / (1.0 + std::exp(-double(acc[a][0]))), base + cost(acc[a][1]),
+                   cost(acc[a][2])});
+  }
   return out;
 }
 
@@ -44,7 +49,10 @@ Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input
   if (planner) {
     auto full = planner->augment(input, state);
     if (!full) return std::move(full).error();
-    d.estimates = subgoal_estimates(net, *full);
+    std::vector<double> optimistic;
+    for (const auto node : input.action_indices)
+      optimistic.push_back(planner->last_costs()[static_cast<std::size_t>(node)].to_goal);
+    d.estimates = subgoal_estimates(net, *full, optimistic);
   } else {
     d.estimates = subgoal_estimates(net, input);
   }
@@ -107,7 +115,8 @@ Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input
 }
 
 SubgoalTargets subgoal_targets(const GraphBatch& batch,
-                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels) {
+                               const std::vector<std::vector<subgoal::FrontierLabel>>& labels,
+                               const std::vector<std::vector<double>>& optimistic) {
   const auto B = batch.x.size(0), N = batch.x.size(1);
   if (static_cast<std::int64_t>(labels.size()) != B)
     throw std::invalid_argument("subgoal targets: " + std::to_string(labels.size()) +
@@ -122,11 +131,20 @@ SubgoalTargets subgoal_targets(const GraphBatch& batch,
       throw std::invalid_argument("subgoal targets: graph " + std::to_string(b) + " has " +
                                   std::to_string(nodes.size()) + " actions and " +
                                   std::to_string(l.size()) + " labels");
+    if (!optimistic.empty() && (optimistic.size() != labels.size() ||
+                                optimistic[static_cast<std::size_t>(b)].size() != nodes.size()))
+      throw std::invalid_argument("subgoal targets: graph " + std::to_string(b) + " has " +
+                                  std::to_string(nodes.size()) +
+                                  " actions and another number of optimistic distances");
+    const std::vector<double>* base =
+        optimistic.empty() ? nullptr : &optimistic[static_cast<std::size_t>(b)];
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const auto a = nodes[i];
       if (l[i].reaches_goal) {
+        const double o = base && std::isfinite((*base)[i]) ? (*base)[i] : 0.0;
         r[b][a] = 1.0f;
-        s[b][a] = static_cast<float>(std::log1p(l[i].success_cost / subgoal_cost_scale));
+        s[b][a] = static_cast<float>(
+            std::log1p(std::max(0.0, l[i].success_cost - o) / subgoal_cost_scale));
       } else {
         e[b][a] = static_cast<float>(std::log1p(l[i].explore_cost / subgoal_cost_scale));
       }

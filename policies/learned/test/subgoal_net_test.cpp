@@ -1,6 +1,7 @@
 // The subgoal predictor: outputs on the action nodes only, estimates in range, the loss on hand
 // values, one gradient step towards the labels, weights files and their refusals.
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -45,6 +46,14 @@ TEST_CASE("the subgoal predictor estimates every action node and learns its labe
   CHECK(t.success[0][6].item<float>() == Approx(std::log1p(0.5)));
   CHECK(t.explore[0][7].item<float>() == Approx(std::log1p(0.3)));
   CHECK(t.success[0][7].item<float>() == 0.0f);
+  // With optimistic distances the success target is the excess over them (none below 0).
+  const std::vector<std::vector<double>> optimistic{{30.0, 5.0, 5.0}, {20.0, 150.0}};
+  const auto above = subgoal_targets(batch, labels, optimistic);
+  CHECK(above.success[0][6].item<float>() == Approx(std::log1p(0.2)));
+  CHECK(above.success[1][9].item<float>() == 0.0f);  // 10 m true, 20 m optimistic: excess 0
+  CHECK(above.success[1][10].item<float>() == Approx(std::log1p(0.5)));
+  CHECK_THROWS_WITH(subgoal_targets(batch, labels, {{30.0, 5.0, 5.0}, {20.0}}),
+                    Catch::Contains("another number of optimistic distances"));
   // The loss by hand on a zero output: BCE(0) = log 2 on each of the 5 actions, plus the
   // targets' absolute values where they apply.
   const auto zero = torch::zeros({2, 11, 3});
@@ -146,6 +155,11 @@ TEST_CASE("the subgoal decision travels on the roadmap and orders the frontiers"
     REQUIRE(d->estimates.size() == 2);
     const double cost = 100.0 * std::expm1(0.1);
     CHECK(d->estimates[0].success_cost == Approx(cost).epsilon(1e-4));
+    // The success cost is predicted above the optimistic geodesic when one is given.
+    const double base[] = {40.0, std::numeric_limits<double>::infinity()};
+    const auto above = subgoal_estimates(net, in, base);
+    CHECK(above[0].success_cost == Approx(40.0 + cost).epsilon(1e-4));
+    CHECK(above[1].success_cost == Approx(cost).epsilon(1e-4));  // no finite base: 0
     if (logit > 0) CHECK(d->cost == Approx(8.0 + cost).epsilon(1e-3));
     else CHECK(d->cost == Approx(8.0 + cost + 31.0 + cost).epsilon(1e-3));
     // One frontier in the search: the one of lowest one-step cost, B.
