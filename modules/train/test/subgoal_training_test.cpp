@@ -200,3 +200,49 @@ TEST_CASE("train subgoal: a SAC run is not resumed as a subgoal run", "[train][s
   REQUIRE_FALSE(r2.ok());
   CHECK_THAT(r2.error().message, Catch::Contains("not a pegnav training checkpoint"));
 }
+
+TEST_CASE("learned_subgoal with a predictor of sure success and no excess drives as optimistic",
+          "[train][subgoal]") {
+  // The success cost is predicted above the optimistic geodesic: P_S = 1 and no excess make the
+  // expected cost of an ordering D(robot, f1) + o(f1), the optimistic planner's choice.
+  Dir d("optlike");
+  learned::NetworkConfig c;
+  c.embedding = 16;
+  c.heads = 2;
+  c.planner_inputs = 2;
+  c.features = feature::count + learned::planner_columns(2);
+  learned::SubgoalNet net(c);
+  {
+    torch::NoGradGuard ng;
+    net->out->weight.zero_();
+    net->out->bias.copy_(torch::tensor({20.0f, -20.0f, 0.0f}));
+  }
+  const auto file = d.path / "optlike.pt";
+  REQUIRE(learned::save_subgoal_net(net, file.string()).ok());
+  const std::string nav =
+      "navigator:\n  fidelity: waypoint\n"
+      "  map_source: {plugin: dungeon_generator, difficulty: medium}\n"
+      "  graph_extractor: {plugin: path_extended}\n"
+      "  motion_controller: {plugin: waypoint}\n";
+  auto sub = parse_navigator_config(
+      nav + "  frontier_policy: {plugin: learned_subgoal, weights: '" + file.string() + "'}\n",
+      "subgoal.yaml");
+  auto opt = parse_navigator_config(nav + "  frontier_policy: {plugin: optimistic}\n", "opt.yaml");
+  REQUIRE(sub.ok());
+  REQUIRE(opt.ok());
+  auto ps = compose(*sub, testing::built_plugins());
+  auto po = compose(*opt, testing::built_plugins());
+  REQUIRE(ps.ok());
+  REQUIRE(po.ok());
+  for (std::uint64_t seed : {1, 2, 3}) {
+    EpisodeRequest req;
+    req.seed = seed;
+    auto s = ps->map_source->load(req);
+    REQUIRE(s.ok());
+    const auto a = run_episode(*ps, *s, seed);
+    const auto b = run_episode(*po, *s, seed);
+    CHECK(a.status == b.status);
+    CHECK(a.decisions == b.decisions);
+    CHECK(a.path_length_m == b.path_length_m);
+  }
+}
