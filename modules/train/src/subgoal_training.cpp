@@ -522,8 +522,8 @@ class SubgoalTraining {
     std::ifstream in(o_.out / run_files::loss_csv);
     std::string line;
     std::getline(in, line);
-    viz::Series train{"training (mean of the step's updates)", {}, {}, {}};
-    viz::Series valid{"validation (the policy's own decisions)", {}, {}, {}};
+    viz::Series train{"training", {}, {}, {}};
+    viz::Series valid{"validation", {}, {}, {}};
     while (std::getline(in, line)) {
       const auto f = split_csv(line);
       if (f.size() != 5) continue;
