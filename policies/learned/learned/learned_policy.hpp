@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -72,6 +73,28 @@ class LearnedPolicy {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+/// The decision cadence a policy was trained at (`decision_interval`): the previous waypoint is
+/// kept until `interval` metres are driven, as long as it is still an action node and the robot
+/// moved since the last call. A robot that stands still is at the waypoint (a controller stops
+/// within its tolerance of it, where the node can still be offered) or cannot go on, and keeping
+/// the waypoint then would ask again at every step without moving. `interval` 0: never kept.
+class DecisionHold {
+ public:
+  explicit DecisionHold(double interval = 0.0) : interval_(interval) {}
+  /// The index of the kept waypoint in `input.action_indices`, or none: choose anew. Call once
+  /// per select().
+  std::optional<std::size_t> kept(const PolicyInput& input, const NavState* state);
+  /// Records the choice just made.
+  void chose(const PolicyInput& input, std::size_t action, const NavState* state);
+  void reset();
+
+ private:
+  double interval_ = 0.0;
+  RoadmapVertex target_ = no_vertex;  ///< the waypoint chosen last
+  double chosen_at_ = 0.0;            ///< odometry when it was chosen
+  double asked_at_ = -1.0;            ///< odometry at the last call
 };
 
 /// Greedy: the index of the largest probability (the first on ties); else a sample of `p`.

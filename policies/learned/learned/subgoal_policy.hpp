@@ -31,6 +31,7 @@ class SubgoalPolicy {
     std::string model = "learned_subgoal";
     std::int64_t max_frontiers = 8;
     std::int64_t threads = 1;
+    double decision_interval = 0.0;
     static auto fields() {
       return std::tuple{
           param("weights", &Params::weights,
@@ -43,7 +44,11 @@ class SubgoalPolicy {
                 "their subsets, O(2^k k^2))")
               .in(1, 16),
           param("threads", &Params::threads, "LibTorch intra-op threads for inference")
-              .in(1, 64)};
+              .in(1, 64),
+          param("decision_interval", &Params::decision_interval,
+                "metres driven before a new choice replaces the previous waypoint while that "
+                "is still a frontier and the robot moves (0: choose anew at every call)")
+              .in(0.0, 1e4)};
     }
   };
 

@@ -22,10 +22,7 @@ struct LearnedPolicy::Impl {
   bool greedy = true;
   std::mt19937_64 rng;
   std::optional<learned::PlannerInputs> planner;  ///< when the model reads the planner inputs
-  double interval = 0.0;
-  RoadmapVertex target = no_vertex;  ///< the waypoint chosen last (decision_interval > 0)
-  double chosen_at = 0.0;            ///< odometry when it was chosen
-  double asked_at = -1.0;            ///< odometry at the last call
+  DecisionHold hold;
 };
 
 void tune_allocator_for_torch() {
@@ -76,7 +73,7 @@ LearnedPolicy::LearnedPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
   if (!file) throw ErrorException(std::move(file).error());
   impl_->file = *file;
   impl_->greedy = p.selection == "greedy";
-  impl_->interval = p.decision_interval;
+  impl_->hold = DecisionHold(p.decision_interval);
   auto actor = learned::load_actor(impl_->file);
   if (!actor) throw ErrorException(make_error(Errc::invalid_input,
                                               "learned policy: " + actor.error().message));
@@ -89,6 +86,32 @@ LearnedPolicy::LearnedPolicy(LearnedPolicy&&) noexcept = default;
 LearnedPolicy& LearnedPolicy::operator=(LearnedPolicy&&) noexcept = default;
 LearnedPolicy::~LearnedPolicy() = default;
 
+std::optional<std::size_t> DecisionHold::kept(const PolicyInput& input, const NavState* state) {
+  const double travelled = state ? state->travelled : 0.0;
+  const bool moved = travelled > asked_at_ + 1e-6;
+  asked_at_ = travelled;
+  if (interval_ <= 0.0 || !state || target_ == no_vertex || !moved ||
+      travelled - chosen_at_ >= interval_)
+    return std::nullopt;
+  for (std::size_t a = 0; a < input.action_indices.size(); ++a) {
+    const auto node = static_cast<std::size_t>(input.action_indices[a]);
+    if (node < input.vertices.size() && input.vertices[node] == target_) return a;
+  }
+  return std::nullopt;
+}
+
+void DecisionHold::chose(const PolicyInput& input, std::size_t action, const NavState* state) {
+  const auto node = static_cast<std::size_t>(input.action_indices[action]);
+  target_ = node < input.vertices.size() ? input.vertices[node] : no_vertex;
+  chosen_at_ = state ? state->travelled : 0.0;
+}
+
+void DecisionHold::reset() {
+  target_ = no_vertex;
+  chosen_at_ = 0.0;
+  asked_at_ = -1.0;
+}
+
 std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt19937_64& rng) {
   if (greedy) return static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
   return weighted_index(rng, p);
@@ -100,20 +123,7 @@ std::vector<double> LearnedPolicy::probabilities(const PolicyInput& input) const
 
 Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const PolicyContext& ctx) {
   Impl& m = *impl_;
-  // Keep the previous waypoint until decision_interval metres are driven (the cadence the
-  // policy was trained at), as long as it is still an action node and the robot moved since
-  // the last call: a robot that stands still is at the waypoint (a controller stops within
-  // its tolerance of it, where the node can still be offered) or cannot go on, and keeping
-  // the waypoint then would ask again at every step without moving.
-  const double travelled = ctx.state ? ctx.state->travelled : 0.0;
-  const bool moved = travelled > m.asked_at + 1e-6;
-  m.asked_at = travelled;
-  if (m.interval > 0.0 && ctx.state && m.target != no_vertex && moved &&
-      ctx.state->travelled - m.chosen_at < m.interval)
-    for (std::size_t a = 0; a < input.action_indices.size(); ++a) {
-      const auto node = static_cast<std::size_t>(input.action_indices[a]);
-      if (node < input.vertices.size() && input.vertices[node] == m.target) return a;
-    }
+  if (const auto kept = m.hold.kept(input, ctx.state)) return *kept;
   std::optional<PolicyInput> full;
   if (m.planner) {
     if (!ctx.state) return make_error(Errc::internal, "learned policy: no navigation state");
@@ -122,17 +132,13 @@ Result<std::size_t> LearnedPolicy::select(const PolicyInput& input, const Policy
     full = std::move(*r);
   }
   const std::size_t a = choose_action(probabilities(full ? *full : input), m.greedy, m.rng);
-  const auto node = static_cast<std::size_t>(input.action_indices[a]);
-  m.target = node < input.vertices.size() ? input.vertices[node] : no_vertex;
-  m.chosen_at = ctx.state ? ctx.state->travelled : 0.0;
+  m.hold.chose(input, a, ctx.state);
   return a;
 }
 
 void LearnedPolicy::reset(std::uint64_t seed) {
   impl_->rng.seed(seed);
-  impl_->target = no_vertex;
-  impl_->chosen_at = 0.0;
-  impl_->asked_at = -1.0;
+  impl_->hold.reset();
   if (impl_->planner) impl_->planner->reset();
 }
 

@@ -13,6 +13,7 @@ struct SubgoalPolicy::Impl {
   std::string file;
   std::size_t max_frontiers = 8;
   std::optional<learned::PlannerInputs> planner;  ///< when the predictor reads them
+  DecisionHold hold;
 };
 
 SubgoalPolicy::SubgoalPolicy(const Params& p) : impl_(std::make_unique<Impl>()) {
@@ -26,6 +27,7 @@ SubgoalPolicy::SubgoalPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
     throw ErrorException(make_error(Errc::invalid_input, "learned_subgoal: " + net.error().message));
   impl_->net = *net;
   impl_->max_frontiers = static_cast<std::size_t>(p.max_frontiers);
+  impl_->hold = DecisionHold(p.decision_interval);
   if (impl_->net->config.planner_inputs) impl_->planner.emplace(impl_->net->config.planner_inputs);
 }
 
@@ -35,14 +37,17 @@ SubgoalPolicy::~SubgoalPolicy() = default;
 
 Result<std::size_t> SubgoalPolicy::select(const PolicyInput& input, const PolicyContext& ctx) {
   if (!ctx.state) return make_error(Errc::internal, "learned_subgoal: no navigation state");
+  if (const auto kept = impl_->hold.kept(input, ctx.state)) return *kept;
   auto d = learned::subgoal_decide(impl_->net, input, *ctx.state,
                                    impl_->planner ? &*impl_->planner : nullptr,
                                    impl_->max_frontiers);
   if (!d) return std::move(d).error();
+  impl_->hold.chose(input, d->action, ctx.state);
   return d->action;
 }
 
 void SubgoalPolicy::reset(std::uint64_t) {
+  impl_->hold.reset();
   if (impl_->planner) impl_->planner->reset();
 }
 
