@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   std::int64_t window = 50;
   bool quiet = false, verbose = false;
   auto* cfg = app.add_option("--config,-c", config, "training YAML file");
-  app.add_option("--out", out, "run directory (checkpoints, model.pt, curves)")->required();
+  auto* out_opt = app.add_option("--out", out, "run directory (checkpoints, model.pt, curves)");
   app.add_option("--episodes", o.episodes, "training episodes (default: training.episodes)")
       ->check(CLI::PositiveNumber);
   app.add_option("--maps", maps, "training maps folder (default: training.maps, else the "
@@ -40,6 +40,15 @@ int main(int argc, char** argv) {
                                 "directories (seeds), written to --out; LABEL=DIR,DIR,... "
                                 "per method puts several methods in one figure")
                      ->excludes(cfg);
+  std::string check_predictor, samples;
+  auto* check = app.add_option("--check-predictor", check_predictor,
+                               "instead of training: how well this learned_subgoal predictor "
+                               "file estimates the labels of --samples")
+                    ->excludes(cfg)
+                    ->excludes(curves);
+  app.add_option("--samples", samples,
+                 "with --check-predictor: the replay.bin of a subgoal training run")
+      ->needs(check);
   app.add_option("--window", window, "with --curves-of: episodes per point")
       ->check(CLI::PositiveNumber)
       ->needs(curves);
@@ -50,6 +59,23 @@ int main(int argc, char** argv) {
   }
   log::set_sink(log::stderr_sink());
   log::set_level(quiet ? log::Level::error : verbose ? log::Level::debug : log::Level::note);
+  if (!check_predictor.empty()) {
+    if (samples.empty()) {
+      log::error("train: --check-predictor needs --samples FILE");
+      return 2;
+    }
+    auto r = train::subgoal_predictor_report(check_predictor, samples);
+    if (!r) {
+      log::error("train: " + r.error().message);
+      return 2;
+    }
+    std::fputs(r->c_str(), stdout);
+    return 0;
+  }
+  if (out_opt->count() == 0) {
+    log::error("train: --out is required");
+    return 2;
+  }
   if (!curves_of.empty()) {
     // LABEL=DIR,DIR,... names a method's runs (several methods: one figure); plain DIRs are
     // the runs of one.

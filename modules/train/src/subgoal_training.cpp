@@ -590,3 +590,58 @@ Result<TrainSummary> run_subgoal_training(const TrainOptions& o, const Setup& se
 }
 
 }  // namespace pegnav::train::detail
+
+namespace pegnav::train {
+
+Result<std::string> subgoal_predictor_report(const std::filesystem::path& model,
+                                             const std::filesystem::path& samples) {
+  using namespace detail;
+  auto net = learned::load_subgoal_net(model.string());
+  if (!net) return std::move(net).error();
+  auto data = ReplayBuffer::load(samples, 1000000);  // a run keeps replay_capacity of them
+  if (!data) return std::move(data).error();
+  if (auto r = check_samples(*data, samples); !r) return std::move(r).error();
+  const auto features = (*net)->config.features;
+  double actions = 0, reach = 0, p_reach = 0, p_miss = 0, brier = 0, excess = 0, excess_err = 0,
+         explore = 0, explore_err = 0;
+  for (const Transition* t : data->in_order()) {
+    if (t->state->features.cols() < features)
+      return make_error(Errc::invalid_input,
+                        samples.string() + ": the samples have " +
+                            std::to_string(t->state->features.cols()) +
+                            " feature columns, the predictor reads " + std::to_string(features));
+    const auto labels = labels_of(*t);
+    const auto optimistic = optimistic_of(*t);
+    const auto e = learned::subgoal_estimates(*net, *t->state, optimistic);
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const double r = labels[i].reaches_goal ? 1.0 : 0.0;
+      ++actions;
+      brier += (e[i].p_success - r) * (e[i].p_success - r);
+      if (labels[i].reaches_goal) {
+        const double o = std::isfinite(optimistic[i]) ? optimistic[i] : 0.0;
+        const double truth = std::max(0.0, labels[i].success_cost - o);
+        ++reach;
+        p_reach += e[i].p_success;
+        excess += truth;
+        excess_err += std::abs((e[i].success_cost - o) - truth);
+      } else {
+        p_miss += e[i].p_success;
+        explore += labels[i].explore_cost;
+        explore_err += std::abs(e[i].explore_cost - labels[i].explore_cost);
+      }
+    }
+  }
+  if (actions == 0) return make_error(Errc::invalid_input, samples.string() + ": no sample");
+  const double miss = actions - reach;
+  auto mean = [](double sum, double n) { return n > 0 ? sum / n : 0.0; };
+  return fmt::format(
+      "samples: {}\nactions: {:.0f}\nreaching share: {:.3f}\nmean P_S where it reaches: "
+      "{:.3f}\nmean P_S where it does not: {:.3f}\nBrier score of P_S: {:.4f}\n"
+      "mean true excess over the optimistic geodesic (m): {:.2f}\nexcess MAE (m): {:.2f}\n"
+      "mean true explore cost (m): {:.2f}\nexplore cost MAE (m): {:.2f}\n",
+      data->size(), actions, reach / actions, mean(p_reach, reach), mean(p_miss, miss),
+      brier / actions, mean(excess, reach), mean(excess_err, reach), mean(explore, miss),
+      mean(explore_err, miss));
+}
+
+}  // namespace pegnav::train

@@ -143,6 +143,20 @@ TEST_CASE("train subgoal: a short run labels, learns, evaluates, and --resume co
     CHECK(e.decisions > 0);
   }
 
+  SECTION("the predictor's report on the samples") {
+    auto report = subgoal_predictor_report(o.out / run_files::model, o.out / run_files::replay);
+    REQUIRE(report.ok());
+    CHECK_THAT(*report, Catch::Contains("reaching share: 0.") &&
+                            Catch::Contains("Brier score of P_S: 0.") &&
+                            Catch::Contains("excess MAE (m): "));
+    auto swapped = subgoal_predictor_report(o.out / run_files::replay, o.out / run_files::replay);
+    REQUIRE_FALSE(swapped.ok());
+    CHECK_THAT(swapped.error().message, Catch::Contains("replay.bin"));
+    auto checkpoint =
+        subgoal_predictor_report(o.out / run_files::model, o.out / run_files::checkpoint);
+    REQUIRE_FALSE(checkpoint.ok());
+    CHECK_THAT(checkpoint.error().message, Catch::Contains("checkpoint.pt"));
+  }
   SECTION("resume continues with the saved samples") {
     TrainOptions again = o;
     again.resume = true;

@@ -52,6 +52,11 @@ std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const 
 /// the roadmap), and the first frontier of the cheapest ordering (`subgoal::best_ordering`).
 /// Returns an index into `input.action_indices`. Deterministic. Fails (invalid_input) without a
 /// roadmap, or without a belief when `planner` is given.
+/// Which of the predictor's estimates the decision uses (an ablation switch): all of them; sure
+/// success (P_S = 1 everywhere: only the predicted excess over the optimistic geodesic counts);
+/// or no excess (the success cost is the optimistic geodesic: only P_S and R_E count).
+enum class SubgoalEstimates { learned, sure_success, no_excess };
+
 struct SubgoalDecision {
   std::size_t action = 0;
   double cost = 0.0;  ///< the expected cost of the best ordering (metres)
@@ -59,7 +64,8 @@ struct SubgoalDecision {
 };
 Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input,
                                        const NavState& state, PlannerInputs* planner,
-                                       std::size_t max_frontiers = 8);
+                                       std::size_t max_frontiers = 8,
+                                       SubgoalEstimates use = SubgoalEstimates::learned);
 
 /// The labels of a batch as tensors [B, N] (0 off the action nodes): `reaches` (0 / 1), and
 /// the two targets log(1 + R / s) (0 where the label does not apply).

@@ -32,6 +32,7 @@ class SubgoalPolicy {
     std::int64_t max_frontiers = 8;
     std::int64_t threads = 1;
     double decision_interval = 0.0;
+    std::string estimates = "learned";
     static auto fields() {
       return std::tuple{
           param("weights", &Params::weights,
@@ -48,7 +49,13 @@ class SubgoalPolicy {
           param("decision_interval", &Params::decision_interval,
                 "metres driven before a new choice replaces the previous waypoint while that "
                 "is still a frontier and the robot moves (0: choose anew at every call)")
-              .in(0.0, 1e4)};
+              .in(0.0, 1e4),
+          param("estimates", &Params::estimates,
+                "learned: every estimate of the predictor; sure_success: P_S = 1 everywhere "
+                "(only the predicted excess over the optimistic geodesic counts); no_excess: "
+                "the success cost is the optimistic geodesic (only P_S and R_E count). The "
+                "last two are ablations (docs/subgoal.md)")
+              .one_of({"learned", "sure_success", "no_excess"})};
     }
   };
 

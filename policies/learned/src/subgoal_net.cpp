@@ -40,7 +40,7 @@ std::vector<subgoal::FrontierEstimate> subgoal_estimates(SubgoalNet& net, const 
 
 Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input,
                                        const NavState& state, PlannerInputs* planner,
-                                       std::size_t max_frontiers) {
+                                       std::size_t max_frontiers, SubgoalEstimates use) {
   if (!state.roadmap)
     return make_error(Errc::invalid_input, "learned_subgoal: the navigation state has no roadmap");
   if (input.action_indices.empty())
@@ -53,9 +53,16 @@ Result<SubgoalDecision> subgoal_decide(SubgoalNet& net, const PolicyInput& input
     for (const auto node : input.action_indices)
       optimistic.push_back(planner->last_costs()[static_cast<std::size_t>(node)].to_goal);
     d.estimates = subgoal_estimates(net, *full, optimistic);
+    if (use == SubgoalEstimates::no_excess)
+      for (std::size_t i = 0; i < optimistic.size(); ++i)
+        d.estimates[i].success_cost = std::isfinite(optimistic[i]) ? optimistic[i] : 0.0;
   } else {
     d.estimates = subgoal_estimates(net, input);
+    if (use == SubgoalEstimates::no_excess)
+      for (auto& e : d.estimates) e.success_cost = 0.0;
   }
+  if (use == SubgoalEstimates::sure_success)
+    for (auto& e : d.estimates) e.p_success = 1.0;
   const Roadmap& g = *state.roadmap;
   const std::size_t n = input.action_indices.size();
   auto vertex_of = [&](std::size_t a) {

@@ -14,6 +14,7 @@ struct SubgoalPolicy::Impl {
   std::size_t max_frontiers = 8;
   std::optional<learned::PlannerInputs> planner;  ///< when the predictor reads them
   DecisionHold hold;
+  learned::SubgoalEstimates use = learned::SubgoalEstimates::learned;
 };
 
 SubgoalPolicy::SubgoalPolicy(const Params& p) : impl_(std::make_unique<Impl>()) {
@@ -28,6 +29,9 @@ SubgoalPolicy::SubgoalPolicy(const Params& p) : impl_(std::make_unique<Impl>()) 
   impl_->net = *net;
   impl_->max_frontiers = static_cast<std::size_t>(p.max_frontiers);
   impl_->hold = DecisionHold(p.decision_interval);
+  impl_->use = p.estimates == "sure_success" ? learned::SubgoalEstimates::sure_success
+               : p.estimates == "no_excess"  ? learned::SubgoalEstimates::no_excess
+                                             : learned::SubgoalEstimates::learned;
   if (impl_->net->config.planner_inputs) impl_->planner.emplace(impl_->net->config.planner_inputs);
 }
 
@@ -40,7 +44,7 @@ Result<std::size_t> SubgoalPolicy::select(const PolicyInput& input, const Policy
   if (const auto kept = impl_->hold.kept(input, ctx.state)) return *kept;
   auto d = learned::subgoal_decide(impl_->net, input, *ctx.state,
                                    impl_->planner ? &*impl_->planner : nullptr,
-                                   impl_->max_frontiers);
+                                   impl_->max_frontiers, impl_->use);
   if (!d) return std::move(d).error();
   impl_->hold.chose(input, d->action, ctx.state);
   return d->action;

@@ -162,6 +162,16 @@ TEST_CASE("the subgoal decision travels on the roadmap and orders the frontiers"
     CHECK(above[1].success_cost == Approx(cost).epsilon(1e-4));  // no finite base: 0
     if (logit > 0) CHECK(d->cost == Approx(8.0 + cost).epsilon(1e-3));
     else CHECK(d->cost == Approx(8.0 + cost + 31.0 + cost).epsilon(1e-3));
+    // The ablation switches: sure success prices every frontier at D + R_S; no excess puts the
+    // success cost at the optimistic geodesic (0 here: no planner columns).
+    auto sure = subgoal_decide(net, in, state, nullptr, 8, SubgoalEstimates::sure_success);
+    REQUIRE(sure.ok());
+    CHECK(sure->cost == Approx(8.0 + cost).epsilon(1e-3));
+    CHECK(sure->estimates[1].p_success == 1.0);
+    auto flat = subgoal_decide(net, in, state, nullptr, 8, SubgoalEstimates::no_excess);
+    REQUIRE(flat.ok());
+    CHECK(flat->estimates[0].success_cost == 0.0);
+    CHECK(flat->estimates[0].explore_cost == Approx(cost).epsilon(1e-4));
     // One frontier in the search: the one of lowest one-step cost, B.
     auto one = subgoal_decide(net, in, state, nullptr, 1);
     REQUIRE(one.ok());

@@ -222,6 +222,15 @@ struct TrainSummary {
 /// Runs (or resumes) a training run. Errors name the file or key at fault.
 Result<TrainSummary> run_training(const TrainOptions& options, const Registry& registry);
 
+/// How well a subgoal predictor (`learned_subgoal`'s weights file) estimates the labels of a
+/// subgoal training run's samples (its `replay.bin`, e.g. of a run on other layouts): per action,
+/// the share that reaches the goal, the mean P_S where it does and where it does not, the Brier
+/// score of P_S, and the mean absolute errors of the success cost's excess over the optimistic
+/// geodesic (where the goal is reached) and of the explore cost (where not), in metres. As text,
+/// one figure per line. Errors name the file.
+Result<std::string> subgoal_predictor_report(const std::filesystem::path& model,
+                                             const std::filesystem::path& samples);
+
 /// The files of a run directory.
 namespace run_files {
 inline constexpr const char* checkpoint = "checkpoint.pt";
