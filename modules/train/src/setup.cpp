@@ -127,4 +127,13 @@ Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* h
   return files::write_atomically(file, text);
 }
 
+void plot_run_curves(const fs::path& run, std::int64_t episodes) {
+  if (episodes < 1) return;
+  if (write_curves({run}, run / "plot", std::max<std::int64_t>(1, episodes / 60))) {
+    std::error_code ec;
+    fs::rename(run / "plot" / run_files::curves_png, run / run_files::curves_png, ec);
+    fs::remove_all(run / "plot", ec);
+  }
+}
+
 }  // namespace pegnav::train::detail::setup

@@ -47,6 +47,11 @@ Result<void> prepare_run_dir(const TrainOptions& o);
 
 double seconds_since(Clock::time_point t);
 
+/// Redraws `run`/curves.png from its curves.csv (`episodes` rows so far, about 60 points); a
+/// run with no episode yet, or a plot that fails, leaves the last picture (it is only a view of
+/// the CSV).
+void plot_run_curves(const std::filesystem::path& run, std::int64_t episodes);
+
 /// The task of training episode i: the seed derived from the run's, and the map it draws from
 /// the split (or a generated map of that seed).
 TaskOf training_tasks(std::vector<Task> train, std::uint64_t run_seed);

@@ -548,15 +548,7 @@ class SubgoalTraining {
     if (auto r = save_checkpoint(); !r) return r;
     if (auto r = data_.save(o_.out / run_files::replay); !r) return r;
     if (auto r = export_net(o_.out / run_files::model); !r) return r;
-    if (prog_.episodes >= 1) {
-      auto r =
-          write_curves({o_.out}, o_.out / "plot", std::max<std::int64_t>(1, prog_.episodes / 60));
-      if (r) {
-        std::error_code ec;
-        fs::rename(o_.out / "plot" / run_files::curves_png, o_.out / run_files::curves_png, ec);
-        fs::remove_all(o_.out / "plot", ec);
-      }
-    }
+    plot_run_curves(o_.out, prog_.episodes);
     return plot_losses();
   }
 

@@ -374,15 +374,7 @@ class Training {
     if (auto r = agent_.save_checkpoint(ckpt_.string(), prog_); !r) return r;
     if (auto r = replay_.save(replay_file_); !r) return r;
     if (auto r = agent_.export_actor((o_.out / run_files::model).string()); !r) return r;
-    if (prog_.episodes >= 1) {
-      auto r =
-          write_curves({o_.out}, o_.out / "plot", std::max<std::int64_t>(1, prog_.episodes / 60));
-      if (r) {
-        std::error_code ec;
-        fs::rename(o_.out / "plot" / run_files::curves_png, o_.out / run_files::curves_png, ec);
-        fs::remove_all(o_.out / "plot", ec);
-      }
-    }
+    plot_run_curves(o_.out, prog_.episodes);
     return ok();
   }
 

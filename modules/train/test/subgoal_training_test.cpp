@@ -9,6 +9,7 @@
 #include <string>
 
 #include "built_plugins.hpp"
+#include "train_run.hpp"
 #include "learned/subgoal_net.hpp"
 #include "pegnav/config/config.hpp"
 #include "pegnav/nav/compose.hpp"
@@ -23,42 +24,15 @@ using namespace pegnav;
 using namespace pegnav::train;
 namespace fs = std::filesystem;
 
+using testing::Dir;
+using testing::rows;
+
 namespace {
 
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("pegnav_subgoal_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-};
-
+/// The tests' training config with `algorithm`, the predictor reading the planner and layout
+/// columns.
 fs::path write_config(const fs::path& dir, const std::string& algorithm) {
-  const fs::path f = dir / "train.yaml";
-  std::ofstream(f) << "navigator:\n"
-                      "  fidelity: waypoint\n"
-                      "  max_steps: 600\n"
-                      "  map_source: {plugin: dungeon_generator, difficulty: easy}\n"
-                      "  graph_extractor: {plugin: path_extended}\n"
-                      "  motion_controller: {plugin: waypoint}\n"
-                      "training:\n"
-                      "  algorithm: "
-                   << algorithm
-                   << "\n  threads: 2\n  torch_threads: 1\n  batch_size: 8\n"
-                      "  warmup_transitions: 4\n  updates_per_transition: 0.5\n"
-                      "  eval_every: 4\n  eval_episodes: 2\n  checkpoint_every: 2\n"
-                      "  embedding: 16\n  heads: 2\n  encoder_layers: 1\n  planner_inputs: 2\n";
-  return f;
-}
-
-std::size_t rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::size_t n = 0;
-  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
-  return n - 1;  // header
+  return testing::write_config(dir, "  algorithm: " + algorithm + "\n  planner_inputs: 2\n");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "built_plugins.hpp"
+#include "train_run.hpp"
 #include "learned/network.hpp"
 #include "pegnav/train/replay.hpp"
 #include "pegnav/train/trainer.hpp"
@@ -22,44 +23,9 @@ using namespace pegnav;
 using namespace pegnav::train;
 namespace fs = std::filesystem;
 
-namespace {
-
-struct Dir {
-  fs::path path;
-  explicit Dir(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("pegnav_train_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-};
-
-fs::path write_config(const fs::path& dir, const std::string& training) {
-  const fs::path f = dir / "train.yaml";
-  std::ofstream(f) << "navigator:\n"
-                      "  fidelity: waypoint\n"
-                      "  max_steps: 600\n"
-                      "  map_source: {plugin: dungeon_generator, difficulty: easy}\n"
-                      "  graph_extractor: {plugin: path_extended}\n"
-                      "  motion_controller: {plugin: waypoint}\n"
-                      "training:\n"
-                      "  threads: 2\n  torch_threads: 1\n  batch_size: 8\n"
-                      "  warmup_transitions: 4\n  updates_per_transition: 0.5\n"
-                      "  eval_every: 4\n  eval_episodes: 2\n  checkpoint_every: 2\n"
-                      "  embedding: 16\n  heads: 2\n  encoder_layers: 1\n"
-                   << training;
-  return f;
-}
-
-std::size_t rows(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::size_t n = 0;
-  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
-  return n - 1;  // header
-}
-
-}  // namespace
+using testing::Dir;
+using testing::rows;
+using testing::write_config;
 
 TEST_CASE("train: a short run writes checkpoints, model, curves, and --resume continues",
           "[train][trainer]") {
