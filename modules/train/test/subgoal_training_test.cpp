@@ -1,8 +1,6 @@
 // pegnav train with training.algorithm: subgoal on generated maps: a short run writes its
 // files, its samples carry the ground-truth labels, --resume continues it, the model loads in
 // the learned_subgoal plugin, and a SAC checkpoint is not resumed as a subgoal run.
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,5 @@
 // pegnav train end to end on generated maps: a short run writes its files, --resume continues
 // it, and bad runs are refused with messages naming the cause.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
