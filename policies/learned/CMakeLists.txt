@@ -4,8 +4,14 @@ if(NOT PEGNAV_WITH_TORCH)
   return()
 endif()
 
-add_library(pegnav_learned STATIC src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp
+# Shared, so that the two backends that run it (learned and learned_subgoal) and the trainer
+# hold one copy: with a static copy in each backend, a process that loaded both (the plugin
+# conformance tests) made LeakSanitizer's tracer crash at every exit.
+add_library(pegnav_learned SHARED src/network.cpp src/learned_policy.cpp src/planner_inputs.cpp
                                   src/subgoal_net.cpp src/subgoal_policy.cpp)
+set_target_properties(pegnav_learned PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR} INSTALL_RPATH "$ORIGIN")
+install(TARGETS pegnav_learned LIBRARY DESTINATION ${PEGNAV_INSTALL_LIBDIR})
 target_include_directories(pegnav_learned PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pegnav_learned PUBLIC pegnav::core pegnav::geodesic pegnav::subgoal torch
                                      PRIVATE ${CMAKE_DL_LIBS})

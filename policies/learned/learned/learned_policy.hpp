@@ -100,9 +100,10 @@ class DecisionHold {
 /// Greedy: the index of the largest probability (the first on ties); else a sample of `p`.
 std::size_t choose_action(const std::vector<double>& p, bool greedy, std::mt19937_64& rng);
 
-/// The shipped model's path for a plugin at `plugin_file` (lib/pegnav/plugins/x.so ->
-/// lib/pegnav/models/learned.pt).
-std::string shipped_weights_path(const std::string& plugin_file,
+/// The shipped model's path for the library at `library_file`: a plugin or backend
+/// (lib/pegnav/plugins/x.so, lib/pegnav/backends/x.so) or the learned library itself
+/// (lib/libpegnav_learned.so) -> lib/pegnav/models/<model>.pt.
+std::string shipped_weights_path(const std::string& library_file,
                                  const std::string& model = "learned");
 
 /// The weights file a policy loads: `weights` when given, else the shipped model `model`

@@ -33,8 +33,12 @@ void tune_allocator_for_torch() {
   });
 }
 
-std::string shipped_weights_path(const std::string& plugin_file, const std::string& model) {
-  return (fs::path(plugin_file).parent_path().parent_path() / "models" / (model + ".pt")).string();
+std::string shipped_weights_path(const std::string& library_file, const std::string& model) {
+  const fs::path dir = fs::path(library_file).parent_path();
+  const fs::path pegnav_dir = dir.filename() == "plugins" || dir.filename() == "backends"
+                                  ? dir.parent_path()
+                                  : dir / "pegnav";
+  return (pegnav_dir / "models" / (model + ".pt")).string();
 }
 
 namespace {

@@ -94,6 +94,10 @@ TEST_CASE("learned policy: the shipped model lives next to the plugin folder",
   CHECK(shipped_weights_path("/opt/pegnav/lib/pegnav/plugins/pegnav_learned.so",
                              "learned_paper_inputs") ==
         "/opt/pegnav/lib/pegnav/models/learned_paper_inputs.pt");
+  CHECK(shipped_weights_path("/opt/pegnav/lib/libpegnav_learned.so.1", "learned_subgoal") ==
+        "/opt/pegnav/lib/pegnav/models/learned_subgoal.pt");
+  CHECK(shipped_weights_path("/opt/pegnav/lib/pegnav/backends/pegnav_learned.so") ==
+        "/opt/pegnav/lib/pegnav/models/learned.pt");
 }
 
 TEST_CASE("learned policy: a shipped model is named, not a path, and a missing one is refused",
