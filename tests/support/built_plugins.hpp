@@ -6,12 +6,17 @@
 namespace pegnav::testing {
 
 inline const Registry& built_plugins() {
-  static const Registry reg = [] {
-    Registry r;
-    r.scan({PEGNAV_PLUGIN_DIR});
+  // Never destroyed, so its plugins are not closed while the process exits: closing a plugin
+  // that a backend with LibTorch was loaded through, before LeakSanitizer's check at exit,
+  // made its tracer crash at every exit of a test binary that had created both learned
+  // policies (google/sanitizers#1353). The registry stays reachable from this pointer, so it
+  // is no leak to the checker.
+  static const Registry* reg = [] {
+    auto* r = new Registry;
+    r->scan({PEGNAV_PLUGIN_DIR});
     return r;
   }();
-  return reg;
+  return *reg;
 }
 
 }  // namespace pegnav::testing
