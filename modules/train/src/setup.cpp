@@ -1,5 +1,6 @@
 #include "setup.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -125,6 +126,40 @@ Result<void> truncate_csv(const fs::path& file, std::int64_t last, const char* h
   std::string text;
   for (const auto& k : keep) text += k + "\n";
   return files::write_atomically(file, text);
+}
+
+Result<void> start_logs(const fs::path& run, std::span<const RunLog> logs, bool resume,
+                        std::int64_t checkpoint_episodes) {
+  for (const auto& [file, header] : logs) {
+    auto r = resume ? truncate_csv(run / file, checkpoint_episodes, header)
+                    : files::write_atomically(run / file, std::string(header) + "\n");
+    if (!r) return r;
+  }
+  return ok();
+}
+
+Result<void> write_run_config(const fs::path& run, const NavigatorConfig& cfg,
+                              std::int64_t episodes) {
+  return files::write_atomically(
+      run / run_files::config,
+      "# Resolved training configuration of this run (pegnav train)\n" + to_yaml(cfg) +
+          "# effective training parameters\n# episodes: " + std::to_string(episodes) + "\n");
+}
+
+double best_validation_spl(const fs::path& run) {
+  double best = -1.0;
+  std::ifstream ev(run / run_files::eval_csv);
+  std::string line;
+  std::getline(ev, line);
+  while (std::getline(ev, line)) {
+    const auto f = split_csv(line);
+    if (f.size() != 7) continue;
+    try {
+      best = std::max(best, std::stod(f[4]));
+    } catch (const std::exception&) {  // a row torn by a kill: truncate_csv drops it on resume
+    }
+  }
+  return best;
 }
 
 void plot_run_curves(const fs::path& run, std::int64_t episodes) {

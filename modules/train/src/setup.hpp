@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pegnav/config/config.hpp"
@@ -26,6 +28,21 @@ std::vector<std::string> split_csv(const std::string& line);
 /// after it: the rows up to a checkpoint are flushed before it is written).
 Result<void> truncate_csv(const std::filesystem::path& file, std::int64_t last,
                           const char* header);
+
+/// A run's CSV logs as (file name in the run directory, header line).
+using RunLog = std::pair<const char*, const char*>;
+
+/// Starts a run's logs: a resumed run truncates each to the rows up to its checkpoint's
+/// episode (truncate_csv), a new one writes each with its header alone.
+Result<void> start_logs(const std::filesystem::path& run, std::span<const RunLog> logs,
+                        bool resume, std::int64_t checkpoint_episodes);
+
+/// Writes `run`/config.yaml: the resolved configuration of the run and its episode budget.
+Result<void> write_run_config(const std::filesystem::path& run, const NavigatorConfig& cfg,
+                              std::int64_t episodes);
+
+/// The best validation SPL in `run`/eval.csv so far (-1 when it has no row).
+double best_validation_spl(const std::filesystem::path& run);
 
 /// The navigator config and the training parameters of a run (`--episodes` wins).
 struct Setup {

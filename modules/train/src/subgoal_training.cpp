@@ -233,14 +233,8 @@ class SubgoalTraining {
         bar_(tp.episodes, "episodes", o.progress) {}
 
   Result<void> open(const NavigatorConfig& cfg) {
-    const char* logs[][2] = {{run_files::curves_csv, curves_csv_header},
-                             {run_files::eval_csv, eval_csv_header},
-                             {run_files::loss_csv, loss_csv_header}};
     if (o_.resume) {
       if (auto r = load_checkpoint(); !r) return r;
-      for (auto [file, header] : logs)
-        if (auto r = truncate_csv(o_.out / file, prog_.episodes, header); !r)
-          return std::move(r).error();
       const fs::path samples = o_.out / run_files::replay;
       if (fs::exists(samples)) {
         auto loaded = ReplayBuffer::load(samples, static_cast<std::size_t>(tp_.replay_capacity));
@@ -248,25 +242,13 @@ class SubgoalTraining {
         if (auto r = check_samples(*loaded, samples); !r) return r;
         data_ = std::move(*loaded);
       }
-    } else {
-      for (auto [file, header] : logs)
-        if (auto r = files::write_atomically(o_.out / file, std::string(header) + "\n"); !r)
-          return std::move(r).error();
     }
-    if (auto r = files::write_atomically(
-            o_.out / run_files::config,
-            "# Resolved training configuration of this run (pegnav train)\n" + to_yaml(cfg) +
-                "# effective training parameters\n# episodes: " + std::to_string(tp_.episodes) +
-                "\n");
-        !r)
-      return std::move(r).error();
-    {
-      std::ifstream ev(o_.out / run_files::eval_csv);
-      std::string line;
-      std::getline(ev, line);
-      while (std::getline(ev, line))
-        if (const auto f = split_csv(line); f.size() == 7) best_spl_ = std::max(best_spl_, std::stod(f[4]));
-    }
+    const RunLog logs[] = {{run_files::curves_csv, curves_csv_header},
+                                  {run_files::eval_csv, eval_csv_header},
+                                  {run_files::loss_csv, loss_csv_header}};
+    if (auto r = start_logs(o_.out, logs, o_.resume, prog_.episodes); !r) return r;
+    if (auto r = write_run_config(o_.out, cfg, tp_.episodes); !r) return r;
+    best_spl_ = best_validation_spl(o_.out);
     rng_.seed(derive_seed(o_.seed, static_cast<std::uint64_t>(prog_.episodes)));
     curves_.open(o_.out / run_files::curves_csv, std::ios::app);
     evals_.open(o_.out / run_files::eval_csv, std::ios::app);

@@ -221,31 +221,12 @@ class Training {
       auto p = agent_.load_checkpoint(ckpt_.string());
       if (!p) return std::move(p).error();
       prog_ = *p;
-      for (auto [file, header] : {std::pair{run_files::curves_csv, curves_csv_header},
-                                  std::pair{run_files::eval_csv, eval_csv_header}})
-        if (auto r = truncate_csv(o_.out / file, prog_.episodes, header); !r)
-          return std::move(r).error();
-    } else {
-      for (auto [file, header] : {std::pair{run_files::curves_csv, curves_csv_header},
-                                  std::pair{run_files::eval_csv, eval_csv_header}})
-        if (auto r = files::write_atomically(o_.out / file, std::string(header) + "\n"); !r)
-          return std::move(r).error();
     }
-    if (auto r = files::write_atomically(o_.out / run_files::config,
-                              "# Resolved training configuration of this run (pegnav train)\n" +
-                                  to_yaml(cfg) + "# effective training parameters\n# episodes: " +
-                                  std::to_string(tp_.episodes) + "\n");
-        !r)
-      return std::move(r).error();
-    {
-      std::ifstream ev(o_.out / run_files::eval_csv);
-      std::string line;
-      std::getline(ev, line);
-      while (std::getline(ev, line)) {
-        const auto f = split_csv(line);
-        if (f.size() == 7) best_spl_ = std::max(best_spl_, std::stod(f[4]));
-      }
-    }
+    const RunLog logs[] = {{run_files::curves_csv, curves_csv_header},
+                                  {run_files::eval_csv, eval_csv_header}};
+    if (auto r = start_logs(o_.out, logs, o_.resume, prog_.episodes); !r) return r;
+    if (auto r = write_run_config(o_.out, cfg, tp_.episodes); !r) return r;
+    best_spl_ = best_validation_spl(o_.out);
     // The experience of a resumed run (runs checkpointed before the buffer was saved refill it).
     if (o_.resume && fs::exists(replay_file_)) {
       auto loaded = ReplayBuffer::load(replay_file_, static_cast<std::size_t>(tp_.replay_capacity));
