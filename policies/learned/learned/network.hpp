@@ -20,12 +20,31 @@
 
 namespace pegnav::learned {
 
+/// The same attention pattern as a [B, N, N] mask, as the list of its true entries over the
+/// batch's B·N rows (row i of graph b is b·N + i): row `query[k]` may attend to row `key[k]`
+/// (int64 [P] each). Every row, padding included, has at least its self pair.
+struct AttentionPairs {
+  torch::Tensor query, key;
+  bool defined() const { return query.defined(); }
+};
+
+/// A batch whose [B, N, N] masks would hold more entries than this keeps its attention
+/// patterns as pairs instead (`GraphBatch::adjacency_pairs` ...): the layers then attend over
+/// the pairs alone, the same function as over the masks (up to float rounding: the sums run in
+/// another order), with memory and work in the number of pairs instead of N². Batches of whole
+/// roadmaps (`full_roadmap`, hundreds of nodes) take it in training; one policy graph at a
+/// decision does only beyond 2,048 nodes.
+inline constexpr std::int64_t dense_attention_limit = std::int64_t{1} << 22;
+
 /// A padded batch of policy graphs. N is the largest graph of the batch.
 struct GraphBatch {
   torch::Tensor x;            ///< [B, N, F] node features (0 on padding)
   torch::Tensor node_mask;    ///< [B, N] bool, real nodes
   torch::Tensor adjacency;    ///< [B, N, N] bool, 1-hop edges and self loops
   torch::Tensor reach;        ///< [B, N, N] bool, within `hops` edges (self included)
+  /// Instead of `adjacency` and `reach` when B·N² > dense_attention_limit; with them the
+  /// frontier aggregation's pattern (every row reads the action nodes and itself).
+  AttentionPairs adjacency_pairs, reach_pairs, frontier_pairs;
   torch::Tensor action_mask;  ///< [B, N] bool, action nodes
   torch::Tensor robot;        ///< [B] int64, robot node index
   /// Action node indices of each graph (action i of graph b is node action_nodes[b][i]).
@@ -40,17 +59,20 @@ struct GraphBatch {
 /// are not built (`adjacency` and `reach` stay undefined: nothing reads them); with `nodes` > 0
 /// every graph must have exactly that many nodes. `extractor` names the graph extractor that
 /// makes such graphs, for the messages.
+/// A batch with B·N² above `dense_limit` gets the pairs instead of the masks.
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
                       std::int64_t features, std::int64_t slots = 0, std::int64_t nodes = 0,
-                      const std::string& extractor = {});
+                      const std::string& extractor = {},
+                      std::int64_t dense_limit = dense_attention_limit);
 /// The batch `config`'s network reads.
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& config);
 
-/// Multi-head attention with a per-graph boolean mask [B, N, N] (true = may attend), written
-/// here because torch::nn::MultiheadAttention (1.13) has no per-batch 3-D masks.
+/// Multi-head attention with a per-graph boolean mask [B, N, N] (true = may attend), or over
+/// the pairs of the same pattern, written here because torch::nn::MultiheadAttention (1.13) has no per-batch 3-D masks.
 struct MaskedAttentionImpl : torch::nn::Module {
   MaskedAttentionImpl(std::int64_t embedding, std::int64_t heads);
   torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& mask);
+  torch::Tensor forward(const torch::Tensor& h, const AttentionPairs& pairs);
   std::int64_t heads;
   torch::nn::Linear q{nullptr}, k{nullptr}, v{nullptr}, out{nullptr};
 };
@@ -60,6 +82,7 @@ TORCH_MODULE(MaskedAttention);
 struct EncoderLayerImpl : torch::nn::Module {
   EncoderLayerImpl(std::int64_t embedding, std::int64_t heads);
   torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& mask);
+  torch::Tensor forward(const torch::Tensor& h, const AttentionPairs& pairs);
   MaskedAttention attention{nullptr};
   torch::nn::Linear ff1{nullptr}, ff2{nullptr};
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
@@ -71,6 +94,7 @@ TORCH_MODULE(EncoderLayer);
 struct GatLayerImpl : torch::nn::Module {
   GatLayerImpl(std::int64_t embedding, std::int64_t heads);
   torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& adjacency);
+  torch::Tensor forward(const torch::Tensor& h, const AttentionPairs& pairs);
   std::int64_t heads;
   torch::nn::Linear w{nullptr};
   torch::Tensor a_src, a_dst;  ///< [heads, embedding / heads]

@@ -1,5 +1,6 @@
 #include "learned/network.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -26,7 +27,7 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkC
 
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t hops,
                       std::int64_t features, std::int64_t slots, std::int64_t nodes,
-                      const std::string& extractor) {
+                      const std::string& extractor, std::int64_t dense_limit) {
   const auto B = static_cast<std::int64_t>(graphs.size());
   std::int64_t N = 1;
   for (std::size_t b = 0; b < graphs.size(); ++b) {
@@ -56,8 +57,17 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
   std::vector<float> x(static_cast<std::size_t>(B * N * features), 0.0f);
   std::vector<std::uint8_t> node(static_cast<std::size_t>(B * N), 0);
   const bool edges = slots == 0;
-  std::vector<std::uint8_t> adj(edges ? static_cast<std::size_t>(B * N * N) : 0, 0);
-  std::vector<std::uint8_t> reach(edges ? static_cast<std::size_t>(B * N * N) : 0, 0);
+  // Sparse: the patterns as (query, key) row pairs; dense: as [B, N, N] masks.
+  const bool sparse = edges && B * N * N > dense_limit;
+  const bool dense = edges && !sparse;
+  std::vector<std::uint8_t> adj(dense ? static_cast<std::size_t>(B * N * N) : 0, 0);
+  std::vector<std::uint8_t> reach(dense ? static_cast<std::size_t>(B * N * N) : 0, 0);
+  std::vector<std::int64_t> pairs[3][2];  // adjacency, reach, frontier; query, key
+  auto pair = [&](int which, std::int64_t query, std::int64_t key) {
+    pairs[which][0].push_back(query);
+    pairs[which][1].push_back(key);
+  };
+  std::vector<std::int32_t> keys;
   std::vector<std::uint8_t> act(static_cast<std::size_t>(B * N), 0);
   std::vector<std::int64_t> robot(static_cast<std::size_t>(B), 0);
   GraphBatch out;
@@ -84,12 +94,36 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
     }
     robot[static_cast<std::size_t>(b)] = g.robot_index;
     if (!edges) continue;
-    for (std::int64_t i = 0; i < N; ++i) adj[at(i, i)] = reach[at(i, i)] = 1;
+    if (dense)
+      for (std::int64_t i = 0; i < N; ++i) adj[at(i, i)] = reach[at(i, i)] = 1;
     nbrs.assign(static_cast<std::size_t>(n), {});
     for (const auto& e : g.edges) {
-      adj[at(e[0], e[1])] = adj[at(e[1], e[0])] = 1;
+      if (dense) adj[at(e[0], e[1])] = adj[at(e[1], e[0])] = 1;
       nbrs[static_cast<std::size_t>(e[0])].push_back(e[1]);
       nbrs[static_cast<std::size_t>(e[1])].push_back(e[0]);
+    }
+    if (sparse) {
+      const std::int64_t row0 = b * N;
+      std::vector<std::int32_t> actions(g.action_indices);
+      std::sort(actions.begin(), actions.end());
+      actions.erase(std::unique(actions.begin(), actions.end()), actions.end());
+      for (std::int64_t i = 0; i < N; ++i) {
+        // Each key once, as in a mask: the row itself, its neighbours (padding: itself).
+        keys.assign(1, static_cast<std::int32_t>(i));
+        if (i < n)
+          keys.insert(keys.end(), nbrs[static_cast<std::size_t>(i)].begin(),
+                      nbrs[static_cast<std::size_t>(i)].end());
+        std::sort(keys.begin(), keys.end());
+        keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+        for (const std::int32_t j : keys) pair(0, row0 + i, row0 + j);
+        if (i >= n) pair(1, row0 + i, row0 + i);
+        bool self = false;
+        for (const std::int32_t a : actions) {
+          pair(2, row0 + i, row0 + a);
+          self = self || a == i;
+        }
+        if (!self) pair(2, row0 + i, row0 + i);
+      }
     }
     // Breadth-first search from every node, cut at `hops` edges.
     for (std::int32_t s = 0; s < n; ++s) {
@@ -99,7 +133,10 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
       while (!queue.empty()) {
         const std::int32_t u = queue.front();
         queue.pop_front();
-        reach[at(s, u)] = 1;
+        if (dense)
+          reach[at(s, u)] = 1;
+        else
+          pair(1, b * N + s, b * N + u);
         if (depth[static_cast<std::size_t>(u)] == hops) continue;
         for (const std::int32_t w : nbrs[static_cast<std::size_t>(u)])
           if (depth[static_cast<std::size_t>(w)] < 0) {
@@ -111,9 +148,19 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
   }
   out.x = torch::from_blob(x.data(), {B, N, features}, torch::kFloat32).clone();
   out.node_mask = bool_tensor(node, {B, N});
-  if (edges) {
+  if (dense) {
     out.adjacency = bool_tensor(adj, {B, N, N});
     out.reach = bool_tensor(reach, {B, N, N});
+  }
+  if (sparse) {
+    auto to_pairs = [](std::vector<std::int64_t>(&p)[2]) {
+      const auto P = static_cast<std::int64_t>(p[0].size());
+      return AttentionPairs{torch::from_blob(p[0].data(), {P}, torch::kInt64).clone(),
+                            torch::from_blob(p[1].data(), {P}, torch::kInt64).clone()};
+    };
+    out.adjacency_pairs = to_pairs(pairs[0]);
+    out.reach_pairs = to_pairs(pairs[1]);
+    out.frontier_pairs = to_pairs(pairs[2]);
   }
   out.action_mask = bool_tensor(act, {B, N});
   out.robot = torch::from_blob(robot.data(), {B}, torch::kInt64).clone();
@@ -139,6 +186,104 @@ torch::Tensor MaskedAttentionImpl::forward(const torch::Tensor& h, const torch::
   return out(o.transpose(1, 2).reshape({B, N, E}));
 }
 
+namespace {
+
+/// out[index[k]] += src[k] for the rows of `src` [P, ...] (float32): [rows, ...]. A plain loop
+/// over contiguous rows: LibTorch 1.13's index_add and scatter_add walk the millions of pairs
+/// of a batch of roadmaps element by element, several times slower.
+torch::Tensor add_rows(const torch::Tensor& src, const torch::Tensor& index, std::int64_t rows) {
+  std::vector<std::int64_t> shape(src.sizes().begin(), src.sizes().end());
+  shape[0] = rows;
+  const auto s = src.contiguous();
+  auto out = torch::zeros(shape, s.options());
+  if (s.scalar_type() != torch::kFloat32) return out.index_add_(0, index, s);
+  const auto idx = index.contiguous();
+  const std::int64_t P = s.size(0), W = P > 0 ? s.numel() / P : 0;
+  const float* from = s.data_ptr<float>();
+  const std::int64_t* to = idx.data_ptr<std::int64_t>();
+  float* o = out.data_ptr<float>();
+  for (std::int64_t k = 0; k < P; ++k) {
+    float* row = o + to[k] * W;
+    const float* add = from + k * W;
+    for (std::int64_t j = 0; j < W; ++j) row[j] += add[j];
+  }
+  return out;
+}
+
+/// Rows `index` [P] of `t` [R, ...]: [P, ...] (index_select), with add_rows as the gradient.
+struct RowsAt : torch::autograd::Function<RowsAt> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& t,
+                               const torch::Tensor& index) {
+    ctx->saved_data["rows"] = t.size(0);
+    ctx->save_for_backward({index});
+    return t.index_select(0, index);
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grad) {
+    const auto index = ctx->get_saved_variables()[0];
+    return {add_rows(grad[0], index, ctx->saved_data["rows"].toInt()), torch::Tensor()};
+  }
+};
+
+/// add_rows, with index_select as the gradient.
+struct SumRows : torch::autograd::Function<SumRows> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& src,
+                               const torch::Tensor& index, std::int64_t rows) {
+    ctx->save_for_backward({index});
+    return add_rows(src, index, rows);
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grad) {
+    const auto index = ctx->get_saved_variables()[0];
+    return {grad[0].index_select(0, index), torch::Tensor(), torch::Tensor()};
+  }
+};
+
+torch::Tensor rows_at(const torch::Tensor& t, const torch::Tensor& index) {
+  return RowsAt::apply(t, index);
+}
+torch::Tensor sum_rows(const torch::Tensor& src, const torch::Tensor& index, std::int64_t rows) {
+  return SumRows::apply(src, index, rows);
+}
+
+/// Softmax of `scores` [P, H] over each query row's pairs, then each query row's sum of its
+/// pairs' `values` [P, H, d] so weighted: [rows, H, d]. What softmax over a masked row and the
+/// product with the values compute, over the pairs alone.
+torch::Tensor attend(const torch::Tensor& scores, const torch::Tensor& values,
+                     const torch::Tensor& query, std::int64_t rows) {
+  const auto H = scores.size(1), P = scores.size(0);
+  // Each row's largest score, a shift that keeps exp in range (softmax does not depend on it,
+  // so it needs no gradient); a plain loop, as torch's scatter_reduce is still a beta API.
+  const auto values_of = scores.detach().to(torch::kFloat32).contiguous();
+  const auto query_of = query.contiguous();
+  auto top = torch::full({rows, H}, -std::numeric_limits<float>::infinity(),
+                         torch::TensorOptions().dtype(torch::kFloat32));
+  {
+    const float* v = values_of.data_ptr<float>();
+    const std::int64_t* q = query_of.data_ptr<std::int64_t>();
+    float* t = top.data_ptr<float>();
+    for (std::int64_t k = 0; k < P; ++k)
+      for (std::int64_t h = 0; h < H; ++h)
+        t[q[k] * H + h] = std::max(t[q[k] * H + h], v[k * H + h]);
+  }
+  top = top.to(scores.scalar_type());
+  const auto ex = (scores - rows_at(top, query)).exp();
+  const auto weight = ex / rows_at(sum_rows(ex, query, rows), query);
+  return sum_rows(weight.unsqueeze(-1) * values, query, rows);
+}
+
+}  // namespace
+
+torch::Tensor MaskedAttentionImpl::forward(const torch::Tensor& h, const AttentionPairs& pairs) {
+  const auto B = h.size(0), N = h.size(1), E = h.size(2), d = E / heads, R = B * N;
+  auto rows = [&](const torch::Tensor& t) { return t.reshape({R, heads, d}); };
+  const auto qh = rows(q(h)), kh = rows(k(h)), vh = rows(v(h));
+  const auto scores = (rows_at(qh, pairs.query) * rows_at(kh, pairs.key)).sum(-1) /
+                      std::sqrt(static_cast<double>(d));
+  const auto o = attend(scores, rows_at(vh, pairs.key), pairs.query, R);
+  return out(o.reshape({B, N, E}));
+}
+
 EncoderLayerImpl::EncoderLayerImpl(std::int64_t embedding, std::int64_t heads)
     : attention(register_module("attention", MaskedAttention(embedding, heads))),
       ff1(register_module("ff1", torch::nn::Linear(embedding, 2 * embedding))),
@@ -149,7 +294,12 @@ EncoderLayerImpl::EncoderLayerImpl(std::int64_t embedding, std::int64_t heads)
                             torch::nn::LayerNorm(torch::nn::LayerNormOptions({embedding})))) {}
 
 torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& h, const torch::Tensor& mask) {
-  auto y = norm1(h + attention(h, mask));
+  auto y = norm1(h + attention->forward(h, mask));
+  return norm2(y + ff2(torch::relu(ff1(y))));
+}
+
+torch::Tensor EncoderLayerImpl::forward(const torch::Tensor& h, const AttentionPairs& pairs) {
+  auto y = norm1(h + attention->forward(h, pairs));
   return norm2(y + ff2(torch::relu(ff1(y))));
 }
 
@@ -174,6 +324,15 @@ torch::Tensor GatLayerImpl::forward(const torch::Tensor& h, const torch::Tensor&
   e = e.masked_fill(adjacency.unsqueeze(1).logical_not(), -1e9);
   const auto o = torch::matmul(torch::softmax(e, -1), wh.transpose(1, 2));  // [B, H, N, d]
   return norm(h + torch::elu(o.transpose(1, 2).reshape({B, N, E})));
+}
+
+torch::Tensor GatLayerImpl::forward(const torch::Tensor& h, const AttentionPairs& pairs) {
+  const auto B = h.size(0), N = h.size(1), E = h.size(2), d = E / heads, R = B * N;
+  const auto wh = w(h).reshape({R, heads, d});
+  const auto s = (wh * a_src).sum(-1), t = (wh * a_dst).sum(-1);  // [R, H]
+  const auto e = torch::leaky_relu(rows_at(s, pairs.query) + rows_at(t, pairs.key), 0.2);
+  const auto o = attend(e, rows_at(wh, pairs.key), pairs.query, R);
+  return norm(h + torch::elu(o.reshape({B, N, E})));
 }
 
 GraphTrunkImpl::GraphTrunkImpl(const NetworkConfig& c) : config(c) {
@@ -245,6 +404,12 @@ torch::Tensor GraphTrunkImpl::forward(const GraphBatch& batch) {
     const auto g = std::get<0>(
         p.masked_fill(batch.node_mask.unsqueeze(-1).logical_not(), -1e9).max(1));  // [B, E]
     h = point_norm(h + torch::relu(mix(torch::cat({p, g.unsqueeze(1).expand_as(p)}, -1))));
+  }
+  if (batch.adjacency_pairs.defined()) {
+    for (const auto& m : *gat) h = m->as<GatLayer>()->forward(h, batch.adjacency_pairs);
+    for (const auto& m : *encoder) h = m->as<EncoderLayer>()->forward(h, batch.reach_pairs);
+    for (const auto& m : *frontier) h = m->as<EncoderLayer>()->forward(h, batch.frontier_pairs);
+    return h;
   }
   for (const auto& m : *gat) h = m->as<GatLayer>()->forward(h, batch.adjacency);
   for (const auto& m : *encoder) h = m->as<EncoderLayer>()->forward(h, batch.reach);

@@ -37,6 +37,61 @@ TEST_CASE("make_batch pads graphs and builds k-hop masks", "[learned][network]")
   CHECK_THROWS_WITH(make_batch(bads, 2, 3), Catch::Contains("policy graph 1 has no action"));
 }
 
+TEST_CASE("attention over pairs computes what the masks do, values and gradients",
+          "[learned][network]") {
+  torch::manual_seed(3);
+  NetworkConfig c = small_config();
+  c.gat_layers = 2;
+  Actor actor(c);
+  Critic critic(c);
+  const PolicyInput a = test::random_graph(6, 3, 5), b = test::random_graph(40, 12, 6),
+                    d = test::random_graph(17, 5, 7);
+  const PolicyInput* graphs[] = {&a, &b, &d};
+  const auto dense = make_batch(graphs, c.hops, feature::count, 0, 0, {}, 1 << 30);
+  const auto sparse = make_batch(graphs, c.hops, feature::count, 0, 0, {}, 0);
+  REQUIRE(dense.adjacency.defined());
+  REQUIRE_FALSE(dense.adjacency_pairs.defined());
+  REQUIRE(sparse.adjacency_pairs.defined());
+  REQUIRE_FALSE(sparse.reach.defined());
+  // Each pattern's pairs are the true entries of its mask.
+  CHECK(sparse.adjacency_pairs.query.size(0) == dense.adjacency.sum().item<std::int64_t>());
+  CHECK(sparse.reach_pairs.query.size(0) == dense.reach.sum().item<std::int64_t>());
+  const auto N = dense.x.size(1);
+  CHECK(dense.reach.flatten(0, 1)
+            .index({sparse.reach_pairs.query, sparse.reach_pairs.key.remainder(N)})
+            .all()
+            .item<bool>());
+  const auto frontier = dense.action_mask.unsqueeze(1).logical_or(
+      torch::eye(N, torch::kBool).unsqueeze(0));
+  CHECK(sparse.frontier_pairs.query.size(0) ==
+        frontier.expand({3, N, N}).sum().item<std::int64_t>());
+
+  const auto ld = actor(dense), ls = actor(sparse);
+  const auto on = dense.action_mask;
+  CHECK(torch::allclose(ld.masked_select(on), ls.masked_select(on), 1e-5, 1e-5));
+  CHECK(torch::equal(ld.isinf(), ls.isinf()));
+  const auto qd = critic(dense), qs = critic(sparse);
+  CHECK(torch::allclose(qd, qs, 1e-5, 1e-5));
+  // The same gradients for every parameter.
+  auto grads = [&](const GraphBatch& batch) {
+    actor->zero_grad();
+    (masked_log_softmax(actor(batch), batch.action_mask) * batch.action_mask).sum().backward();
+    std::vector<torch::Tensor> out;
+    for (const auto& p : actor->parameters())
+      out.push_back(p.grad().defined() ? p.grad().clone() : torch::zeros_like(p));
+    return out;
+  };
+  const auto gd = grads(dense), gs = grads(sparse);
+  REQUIRE(gd.size() == gs.size());
+  for (std::size_t i = 0; i < gd.size(); ++i) CHECK(torch::allclose(gd[i], gs[i], 1e-4, 1e-5));
+  // The default: a decision's one graph stays dense, a batch of big graphs goes sparse.
+  CHECK(make_batch(graphs, c.hops, feature::count).adjacency.defined());
+  std::vector<PolicyInput> many(40, test::random_graph(400, 20, 8));
+  std::vector<const PolicyInput*> big;
+  for (const auto& g : many) big.push_back(&g);
+  CHECK(make_batch(big, c.hops, feature::count).adjacency_pairs.defined());
+}
+
 TEST_CASE("actor and critic give one value per action node, independent of padding",
           "[learned][network]") {
   torch::manual_seed(0);
