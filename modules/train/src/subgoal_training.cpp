@@ -244,8 +244,8 @@ class SubgoalTraining {
       }
     }
     const RunLog logs[] = {{run_files::curves_csv, curves_csv_header},
-                                  {run_files::eval_csv, eval_csv_header},
-                                  {run_files::loss_csv, loss_csv_header}};
+                           {run_files::eval_csv, eval_csv_header},
+                           {run_files::loss_csv, loss_csv_header}};
     if (auto r = start_logs(o_.out, logs, o_.resume, prog_.episodes); !r) return r;
     if (auto r = write_run_config(o_.out, cfg, tp_.episodes); !r) return r;
     best_spl_ = best_validation_spl(o_.out);
