@@ -192,7 +192,7 @@ void BM_sac_update(benchmark::State& st) {
   st.counters["updates/s"] = benchmark::Counter(static_cast<double>(st.iterations()),
                                                 benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_sac_update)->Args({60, 1})->Args({60, 2})->Args({150, 2})
+BENCHMARK(BM_sac_update)->Args({60, 1})->Args({60, 2})->Args({150, 2})->Args({500, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
