@@ -68,7 +68,8 @@ GraphBatch make_batch(std::span<const PolicyInput* const> graphs, std::int64_t h
 GraphBatch make_batch(std::span<const PolicyInput* const> graphs, const NetworkConfig& config);
 
 /// Multi-head attention with a per-graph boolean mask [B, N, N] (true = may attend), or over
-/// the pairs of the same pattern, written here because torch::nn::MultiheadAttention (1.13) has no per-batch 3-D masks.
+/// the pairs of the same pattern, written here because torch::nn::MultiheadAttention (1.13)
+/// has no per-batch 3-D masks.
 struct MaskedAttentionImpl : torch::nn::Module {
   MaskedAttentionImpl(std::int64_t embedding, std::int64_t heads);
   torch::Tensor forward(const torch::Tensor& h, const torch::Tensor& mask);
